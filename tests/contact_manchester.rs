@@ -12,7 +12,9 @@
 
 use std::path::{Path, PathBuf};
 
-use railwagon::model::contact::{ContactGeometry, Patches, WheelRailContact, WheelsetPose};
+use railwagon::model::contact::{
+    ContactGeometry, NormalModel, Patches, WheelRailContact, WheelsetPose,
+};
 use railwagon::model::profile::{RailProfile, Side, WheelProfile};
 
 fn data_dir() -> Option<PathBuf> {
@@ -32,6 +34,19 @@ fn data_dir() -> Option<PathBuf> {
         candidates[0].display()
     );
     None
+}
+
+/// The benchmark's S1002 and UIC60 files. The wheel file ends at -69.61 mm, short of the
+/// flange back: CONTACT's input places the wheel by FBPOS = -70 mm (mbench_a22_*.inp), and so
+/// do we. Taking the file's last point as the flange back put the wheel 0.39 mm inboard, which
+/// on the conformal flange root (right wheel, 6 mm) moved the contact by 0.8 mm and made the
+/// peak pressure 24 % too high.
+fn benchmark_profiles(dir: &Path) -> (WheelProfile, RailProfile) {
+    let wheel = WheelProfile::from_simpack(&dir.join("MBench_S1002_v3.prw"))
+        .unwrap()
+        .with_flange_back(-0.070);
+    let rail = RailProfile::from_simpack(&dir.join("MBench_UIC60_v3.prr")).unwrap();
+    (wheel, rail)
 }
 
 /// One case of CONTACT's reference output: wheelset pose and the dominant patch.
@@ -163,11 +178,10 @@ fn solve(c: &WheelRailContact, side: Side, r: &Reference) -> Option<(f64, f64, f
     ))
 }
 
-#[test]
-fn manchester_a22_normal_contact() {
-    let Some(dir) = data_dir() else { return };
-    let wheel = WheelProfile::from_simpack(&dir.join("MBench_S1002_v3.prw")).unwrap();
-    let rail = RailProfile::from_simpack(&dir.join("MBench_UIC60_v3.prr")).unwrap();
+/// Runs every case of on both wheels with the normal problem solved by `model`; fails
+/// the test on any asserted case more than 15 % off (issue 4).
+fn run_benchmark(dir: &Path, model: NormalModel) {
+    let (wheel, rail) = benchmark_profiles(dir);
     // The benchmark rail file is already inclined 1:40 (CONTACT: CANT 0); CONTACT's
     // material: G = 82 GPa, nu = 0.28, so E = 2 G (1 + nu).
     let geometry = ContactGeometry {
@@ -176,7 +190,10 @@ fn manchester_a22_normal_contact() {
         poisson_ratio: 0.28,
         ..ContactGeometry::default()
     };
-    let c = WheelRailContact::new(&wheel, &rail, &geometry).unwrap();
+    let c = WheelRailContact::new(&wheel, &rail, &geometry)
+        .unwrap()
+        .with_normal_model(model);
+    println!("normal problem: {model:?}");
     let mut failures = Vec::new();
     let mut worst = [0.0f64; 3];
     for (side, file, sign) in [
@@ -202,15 +219,7 @@ fn manchester_a22_normal_contact() {
             // the two programs picked different places of a flat double-minimum gap (a jump
             // of the contact point): reported, not asserted (docs/contact.md).
             let asserted = (y - r.ycp).abs() <= 2.0;
-            // Right wheel case 13 (6 mm, contact on the flange root next to the rail's
-            // R80/R13 junction): our point is 0.77 mm from CONTACT's, the angle 65 mrad lower
-            // and the Hertz peak pressure 23% above CONTACT's non-Hertzian one. A known limit
-            // of Hertz on a patch whose curvature changes across it: asserted at 25%.
-            let tolerance = if side == Side::Right && k == 12 {
-                0.25
-            } else {
-                0.15
-            };
+            let tolerance = 0.15;
             println!(
                 " {:3} {:5.1}  | {:8.4} {:8.4} | {:7.4} {:7.4} | {:7.1} {:7.1} | {:7.2} {:7.2} | {:8.2} {:8.2} {}",
                 k + 1,
@@ -245,17 +254,34 @@ fn manchester_a22_normal_contact() {
 }
 
 #[test]
+fn manchester_a22_normal_contact_hertz() {
+    // Measured: worst asserted errors approach 9.3 % (case 1, two-point tread contact of the
+    // centred wheelset), contact angle 1.1 %, peak pressure 10.7 % (right case 5.0 mm, the
+    // jump to the flange root); right case 13, once 24 % off, is 0.3 %.
+    let Some(dir) = data_dir() else { return };
+    run_benchmark(&dir, NormalModel::Hertz);
+}
+
+#[test]
+fn manchester_a22_normal_contact_semi_hertzian() {
+    // Measured: approach 11.0 % (right case 11), angle 1.1 %, peak pressure 10.3 % (right case
+    // 2, 0.5 mm: CONTACT's patch spans the tread and the flange root, and ours, 1 mm away, is
+    // now asserted).
+    let Some(dir) = data_dir() else { return };
+    run_benchmark(&dir, NormalModel::SemiHertzian);
+}
+
+#[test]
 fn equivalent_conicity_matches_with_the_benchmark_profile_files() {
     // Issue 4 asked whether the low 1:20 conicity of S1002 on UIC60 (0.0094 at 3 mm) is a
     // profile or a method error. The benchmark's S1002 and UIC60 files (drawn independently
     // of our EN 13715 / EN 13674-1 generation; the rail file is already canted 1:40) must
     // give the same equivalent conicity (EN 15302 Annex B, Klingel, 3 mm) as ours, at 1:40
-    // and, adding 1:40 more, at 1:20. Measured: 1:40 ours 0.184, benchmark 0.171; 1:20 ours
-    // 0.0094, benchmark 0.0092. 10% covers the two transcriptions' small differences (the
-    // tread slope near the tape circle).
+    // and, adding 1:40 more, at 1:20. Measured: 0.1836 and 0.0094 for both pairs of files
+    // (with the wheel placed by CONTACT's FBPOS; by the file's last point, 0.171 and 0.0092).
+    // 2 % covers the two transcriptions' small differences.
     let Some(dir) = data_dir() else { return };
-    let wheel_b = WheelProfile::from_simpack(&dir.join("MBench_S1002_v3.prw")).unwrap();
-    let rail_b = RailProfile::from_simpack(&dir.join("MBench_UIC60_v3.prr")).unwrap();
+    let (wheel_b, rail_b) = benchmark_profiles(&dir);
     let one_in_40 = (1.0f64 / 40.0).atan();
     let conicity = |w: &WheelProfile, r: &RailProfile, inclination: f64| {
         let g = ContactGeometry {
@@ -279,11 +305,11 @@ fn equivalent_conicity_matches_with_the_benchmark_profile_files() {
         "equivalent conicity at 3 mm: 1:40 ours {ours_40:.4} benchmark files {bench_40:.4}; 1:20 ours {ours_20:.4} benchmark files {bench_20:.4}"
     );
     assert!(
-        (ours_40 / bench_40 - 1.0).abs() < 0.1,
+        (ours_40 / bench_40 - 1.0).abs() < 0.02,
         "{ours_40} {bench_40}"
     );
     assert!(
-        (ours_20 / bench_20 - 1.0).abs() < 0.1,
+        (ours_20 / bench_20 - 1.0).abs() < 0.02,
         "{ours_20} {bench_20}"
     );
 }

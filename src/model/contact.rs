@@ -36,6 +36,7 @@ use std::fmt;
 
 use nalgebra::Vector3;
 
+use super::kik_piotrowski::{self, Section, VirtualPenetration, KIK_PIOTROWSKI};
 use super::profile::{ProfileError, RailProfile, Side, WheelProfile};
 
 /// Everything fixed about a wheel on its rail (Table 3 of the paper unless noted).
@@ -108,6 +109,9 @@ pub struct ContactPatch {
     /// Lateral coordinate of the contact point on the wheel profile (from the tape circle,
     /// positive outwards), m.
     pub wheel_y: f64,
+    /// Peak pressure over the mean pressure of the ellipse (a, b): 1.5 for Hertz; for a
+    /// non-Hertzian patch, its own (the ellipse then only carries the area and width).
+    pub peak_pressure_factor: f64,
 }
 
 impl Default for ContactPatch {
@@ -124,6 +128,7 @@ impl Default for ContactPatch {
             semi_axis_b: 0.0,
             hertz_stiffness: 0.0,
             wheel_y: 0.0,
+            peak_pressure_factor: 1.5,
         }
     }
 }
@@ -134,11 +139,12 @@ impl ContactPatch {
         normal_force(self.hertz_stiffness, 0.0, self.penetration, 0.0)
     }
 
-    /// Hertz peak pressure p0 = 3 N / (2 pi a b) at this patch's penetration, Pa.
+    /// Peak pressure at this patch's penetration, Pa: Hertz's p0 = 3 N / (2 pi a b), or the
+    /// non-Hertzian patch's own.
     pub fn peak_pressure(&self) -> f64 {
         let ab = self.semi_axis_a * self.semi_axis_b;
         if ab > 0.0 {
-            1.5 * self.hertz_force() / (std::f64::consts::PI * ab)
+            self.peak_pressure_factor * self.hertz_force() / (std::f64::consts::PI * ab)
         } else {
             0.0
         }
@@ -147,6 +153,23 @@ impl ContactPatch {
 
 /// At most this many patches per wheel (tread, flange root, flange).
 pub const MAX_PATCHES: usize = 3;
+
+/// Passes of the fixed point that calibrates the semi-Hertzian virtual penetration.
+const CALIBRATION_PASSES: usize = 3;
+
+/// How the normal problem of each patch is solved.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum NormalModel {
+    /// Hertz with the curvatures at the deepest point (the paper's eq. 6): an ellipse.
+    #[default]
+    Hertz,
+    /// A non-Hertzian patch from the real gap around the deepest point: Kik and Piotrowski's
+    /// method (`kik_piotrowski.rs`) with the virtual penetration calibrated on Hertz for the
+    /// ellipse equivalent to the gap, so that it is Hertz for a gap of constant curvatures.
+    /// For conformal contact (worn profiles, the flange root), where the curvature changes
+    /// across the patch or vanishes. Force still by eq. 6, K_h = N(delta) / delta^1.5.
+    SemiHertzian,
+}
 
 /// The contact patches of one wheel; `patch[..count]` are valid.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
@@ -620,6 +643,8 @@ pub struct WheelRailContact {
     hertz: HertzTable,
     /// Where on the wheel the minima that can touch lie, over (lateral shift, roll).
     range: RangeTable,
+    /// The normal problem's solution method.
+    normal_model: NormalModel,
 }
 
 /// A sampled local minimum is refined when its parabola estimate is below this, m: the
@@ -820,6 +845,7 @@ impl WheelRailContact {
             e_star: g.young_modulus / (2.0 * (1.0 - g.poisson_ratio * g.poisson_ratio)),
             hertz: HertzTable::new(),
             range: RangeTable::default(),
+            normal_model: NormalModel::Hertz,
         };
         c.range = c.build_range_table();
         Ok(c)
@@ -892,6 +918,17 @@ impl WheelRailContact {
         let w = WheelProfile::from_file(wheel)?;
         let r = RailProfile::from_file(rail)?;
         Self::new(&w, &r, geometry)
+    }
+
+    /// The same contact with the normal problem solved by `model`.
+    pub fn with_normal_model(mut self, model: NormalModel) -> Self {
+        self.normal_model = model;
+        self
+    }
+
+    /// How the normal problem is solved.
+    pub fn normal_model(&self) -> NormalModel {
+        self.normal_model
     }
 
     /// The geometry the model was built with.
@@ -979,9 +1016,10 @@ impl WheelRailContact {
         z - self.rail.height(u) - rail_z
     }
 
-    /// Gap and its analytic derivative d(gap)/ds at `s` (chain rule through the envelope).
+    /// The envelope point at `s` with its derivatives along s (chain rule through the
+    /// envelope) and its normal's angle.
     #[inline]
-    fn gap_slope(&self, f: &Frame, s: f64, rail_z: f64) -> (f64, f64) {
+    fn envelope_rate(&self, f: &Frame, s: f64) -> EnvelopePoint {
         let (r, dr, d2r) = self.wheel.at2(s);
         let eta = self.tape_offset + s;
         let st = (-dr * f.tps).clamp(-0.95, 0.95);
@@ -992,12 +1030,24 @@ impl WheelRailContact {
         let zp = -r * ct;
         let dup = f.cps + (dr * st + r * dst) * f.sps;
         let dzp = -dr * ct - r * dct;
-        let u = f.yw + up * f.cf - zp * f.sf;
-        let z = f.z + up * f.sf + zp * f.cf;
-        let du = dup * f.cf - dzp * f.sf;
-        let dz = dup * f.sf + dzp * f.cf;
-        let (zr, dzr) = self.rail.height_d(u);
-        (z - zr - rail_z, dz - dzr * du)
+        EnvelopePoint {
+            u: f.yw + up * f.cf - zp * f.sf,
+            z: f.z + up * f.sf + zp * f.cf,
+            du: dup * f.cf - dzp * f.sf,
+            dz: dup * f.sf + dzp * f.cf,
+            radius: r,
+            radius_slope: dr,
+            st,
+            ct,
+        }
+    }
+
+    /// Gap and its analytic derivative d(gap)/ds at `s`.
+    #[inline]
+    fn gap_slope(&self, f: &Frame, s: f64, rail_z: f64) -> (f64, f64) {
+        let e = self.envelope_rate(f, s);
+        let (zr, dzr) = self.rail.height_d(e.u);
+        (e.z - zr - rail_z, e.dz - dzr * e.du)
     }
 
     /// Root of d(gap)/ds in [a, c] by the Illinois variant of regula falsi, when the slope
@@ -1177,9 +1227,7 @@ impl WheelRailContact {
         let (u, z, x) = f.envelope(eta, r, dr);
         // Normal of the envelope before roll: (-sin g0, cos g0) with
         // tan g0 = (sin(theta) sin(psi') - r' cos(psi')) / cos(theta); roll adds phi'.
-        let st = (-dr * f.tps).clamp(-0.95, 0.95);
-        let ct = (1.0 - st * st).sqrt();
-        let gamma = ((st * f.sps - dr * f.cps) / ct).atan() + f.sf.atan2(f.cf);
+        let gamma = self.envelope_rate(f, s).contact_angle(f);
         let penetration = -gap * gamma.cos();
         // Relative curvatures: rolling, the wheel's normal curvature cos(angle)/r;
         // lateral, wheel profile minus rail profile curvature (signs: convex positive).
@@ -1201,6 +1249,120 @@ impl WheelRailContact {
             semi_axis_b: h.semi_axis_b,
             hertz_stiffness: h.stiffness,
             wheel_y: s,
+            peak_pressure_factor: 1.5,
+        }
+    }
+
+    /// The patch around the minimum at `s` by Kik and Piotrowski's method
+    /// (`kik_piotrowski.rs`): `gap` the minimum's vertical gap, `depth_gap` the gap after the
+    /// depth shared with a neighbour, the patch confined to s in [`lower`, `upper`]. The gap
+    /// is measured along the normal of the minimum, n0 (angle gamma0): where wheel and rail
+    /// are nearly parallel at angle gamma, their vertical gap g is g cos(gamma) apart
+    /// perpendicularly and g cos(gamma) / cos(gamma - gamma0) apart along n0. The lateral
+    /// coordinate is the wheel point's distance along the tangent of n0. Falls back to Hertz
+    /// when the method has no solution.
+    #[allow(clippy::too_many_arguments)]
+    fn describe_non_hertzian(
+        &self,
+        f: &Frame,
+        s: f64,
+        gap: f64,
+        depth_gap: f64,
+        lower: f64,
+        upper: f64,
+        rail_z: f64,
+    ) -> ContactPatch {
+        let hertz = self.describe(f, s, depth_gap);
+        let gamma0 = hertz.contact_angle;
+        let (sg0, cg0) = gamma0.sin_cos();
+        let origin = self.envelope_rate(f, s);
+        let d0 = gap * cg0;
+        let section = |q: f64| {
+            let e = self.envelope_rate(f, q);
+            let g = e.z - self.rail.height(e.u) - rail_z;
+            let gamma = e.contact_angle(f);
+            let c = (gamma - gamma0).cos();
+            // Beyond 60 degrees from n0 the surfaces are not a patch around it.
+            if !(g.is_finite() && c > 0.5) {
+                return None;
+            }
+            Some(Section {
+                lateral: (e.u - origin.u) * cg0 + (e.z - origin.z) * sg0,
+                lateral_rate: e.du * cg0 + e.dz * sg0,
+                separation: g * gamma.cos() / c - d0,
+                longitudinal_curvature: 0.5
+                    / (e.radius * (1.0 + e.radius_slope * e.radius_slope).sqrt()),
+                contact_angle: gamma,
+            })
+        };
+        let first_step = (0.6 * hertz.semi_axis_b).max(0.2e-3);
+        let delta = hertz.penetration;
+        let a_curv = 0.5 / (origin.radius * (1.0 + origin.radius_slope.powi(2)).sqrt());
+        // Hertz-calibrated ratios for the ellipse equivalent to the real gap: the lateral
+        // curvature B = eps_y delta / w^2 of the region's half-width w, then eps from Hertz for
+        // (A, B); a few passes of this fixed point (one for a gap that is quadratic). The
+        // authors' single 0.55 is 5 % off Hertz's force and 12 % off its peak pressure for the
+        // tread's ellipses (kik_piotrowski tests) and 27 % off CONTACT's on the flange.
+        let mut ratios = VirtualPenetration::hertzian(a_curv, hertz.semi_axis_a, delta)
+            .unwrap_or(KIK_PIOTROWSKI);
+        for _ in 0..CALIBRATION_PASSES {
+            let Some((lo, hi)) = kik_piotrowski::lateral_extent(
+                &section,
+                s,
+                lower,
+                upper,
+                ratios.lateral * delta,
+                first_step,
+            ) else {
+                break;
+            };
+            let w = 0.5 * (hi - lo);
+            if w.is_nan() || w <= 0.0 {
+                break;
+            }
+            let b_curv = ratios.lateral * delta / (w * w);
+            let h = hertz_with(&self.hertz, a_curv, b_curv, self.e_star, delta);
+            match VirtualPenetration::hertzian(a_curv, h.semi_axis_a, delta) {
+                Some(e) => ratios = e,
+                None => break,
+            }
+        }
+        let Some(kp) = kik_piotrowski::solve(
+            section,
+            s,
+            lower,
+            upper,
+            delta,
+            self.e_star,
+            ratios,
+            first_step,
+        ) else {
+            return hertz;
+        };
+        let (r, dr, _) = self.wheel.at(kp.centre);
+        let (u, z, x) = f.envelope(self.tape_offset + kp.centre, r, dr);
+        let gamma = kp.contact_angle;
+        let sg = f.sign;
+        let normal = Vector3::new(0.0, -sg * gamma.sin(), gamma.cos());
+        let longitudinal = Vector3::x();
+        let ab = kp.half_length * kp.half_width;
+        ContactPatch {
+            penetration: hertz.penetration,
+            point: Vector3::new(x, sg * (u - f.yw), z - f.z),
+            normal,
+            longitudinal,
+            lateral: normal.cross(&longitudinal),
+            contact_angle: gamma,
+            rolling_radius: r,
+            semi_axis_a: kp.half_length,
+            semi_axis_b: kp.half_width,
+            hertz_stiffness: kp.normal_force / hertz.penetration.powf(1.5),
+            wheel_y: kp.centre,
+            peak_pressure_factor: if ab > 0.0 {
+                kp.peak_pressure * std::f64::consts::PI * ab / kp.normal_force
+            } else {
+                1.5
+            },
         }
     }
 
@@ -1235,6 +1397,7 @@ impl WheelRailContact {
         let mut cands = [Candidate::default(); MAX_CANDIDATES];
         let mut n_cands = 0usize;
         let mut hump = f64::INFINITY; // highest sample since the last candidate
+        let mut hump_index = 0usize;
         let (mut g2, mut g1) = (f64::INFINITY, f64::INFINITY);
         let f = self.scan(side, pose, rail_z, stride, narrow, |i, g| {
             if i >= stride && g1 < g2 && g1 <= g && g1.is_finite() {
@@ -1256,6 +1419,7 @@ impl WheelRailContact {
                         index: i - stride,
                         known: [g2, g1, g],
                         hump_before: hump,
+                        hump_index,
                         gap: 0.0,
                         s: 0.0,
                     };
@@ -1264,11 +1428,13 @@ impl WheelRailContact {
                 }
             }
             // NaN (no rail) and INFINITY (not contactable) samples separate patches.
-            hump = if g.is_nan() {
-                f64::INFINITY
-            } else {
-                hump.max(g)
-            };
+            if g.is_nan() {
+                hump = f64::INFINITY;
+                hump_index = i;
+            } else if g > hump {
+                hump = g;
+                hump_index = i;
+            }
             g2 = g1;
             g1 = g;
         });
@@ -1304,7 +1470,28 @@ impl WheelRailContact {
             if !keep[k] {
                 continue;
             }
-            let patch = self.describe(&f, cands[k].s, cands[k].gap + reduction[k]);
+            let depth_gap = cands[k].gap + reduction[k];
+            let patch = match self.normal_model {
+                NormalModel::Hertz => self.describe(&f, cands[k].s, depth_gap),
+                NormalModel::SemiHertzian => {
+                    // Its territory: up to the humps that part it from the neighbouring
+                    // minima, in contact or not (a patch never reaches across a hump into
+                    // another minimum's basin).
+                    let s = cands[k].s;
+                    let s_of = |i: usize| self.wheel.s0 + i as f64 * self.wheel.ds;
+                    let lower = if k > 0 {
+                        s_of(cands[k].hump_index).min(s)
+                    } else {
+                        s - NON_HERTZIAN_REACH
+                    };
+                    let upper = if k + 1 < n_cands {
+                        s_of(cands[k + 1].hump_index).max(s)
+                    } else {
+                        s + NON_HERTZIAN_REACH
+                    };
+                    self.describe_non_hertzian(&f, s, cands[k].gap, depth_gap, lower, upper, rail_z)
+                }
+            };
             if patch.penetration > 0.0 && patch.penetration.is_finite() {
                 out.patch[out.count] = patch;
                 out.count += 1;
@@ -1536,6 +1723,10 @@ impl RangeTable {
 /// At most this many sampled minima are refined per wheel.
 const MAX_CANDIDATES: usize = 8;
 
+/// Farthest a non-Hertzian patch may reach from its deepest point along s, m (a fully
+/// conformal worn profile; S1002 on UIC60 stays within 15 mm).
+const NON_HERTZIAN_REACH: f64 = 0.03;
+
 /// A sampled local minimum of the gap and, once refined, its position and depth.
 #[derive(Debug, Clone, Copy, Default)]
 struct Candidate {
@@ -1545,6 +1736,8 @@ struct Candidate {
     known: [f64; 3],
     /// Highest sampled gap between the previous candidate and this one, m (+inf: none).
     hump_before: f64,
+    /// Wheel table index of that hump.
+    hump_index: usize,
     /// Profile coordinate of the refined minimum, m.
     s: f64,
     /// Refined vertical gap, m.
@@ -1584,6 +1777,32 @@ fn shared_overlap(d1: f64, d2: f64, h: f64) -> (f64, f64) {
         (r_min, 0.0)
     } else {
         (0.0, r_min)
+    }
+}
+
+/// A point of the wheel envelope with its rates along the profile coordinate s.
+#[derive(Debug, Clone, Copy)]
+struct EnvelopePoint {
+    /// Side coordinates of the point, m.
+    u: f64,
+    z: f64,
+    /// du/ds, dz/ds.
+    du: f64,
+    dz: f64,
+    /// Wheel radius and dr/ds there.
+    radius: f64,
+    radius_slope: f64,
+    /// sin and cos of the envelope angle theta.
+    st: f64,
+    ct: f64,
+}
+
+impl EnvelopePoint {
+    /// Angle of the envelope's normal to the vertical in side coordinates, rad, positive
+    /// towards the flange (see `describe`).
+    #[inline]
+    fn contact_angle(&self, f: &Frame) -> f64 {
+        ((self.st * f.sps - self.radius_slope * f.cps) / self.ct).atan() + f.sf.atan2(f.cf)
     }
 }
 
@@ -1917,7 +2136,53 @@ mod tests {
 
     #[test]
     fn centred_wheelset_gives_mirror_patches() {
-        let c = standard();
+        for model in [NormalModel::Hertz, NormalModel::SemiHertzian] {
+            mirror_patches(&standard().with_normal_model(model));
+        }
+    }
+
+    #[test]
+    fn semi_hertzian_tread_patch_is_close_to_hertz() {
+        // On the tread of S1002 / UIC60 1:20 the gap is close to quadratic over the patch, so
+        // the semi-Hertzian patch, exact for a quadratic gap (kik_piotrowski tests), must be
+        // close to Hertz's: force, area and position, for loads up to 16 kN on the left wheel
+        // at y = 2 mm. Measured at 10, 20, 35 um: force -3.8 / -1.5 / +1.0 %, area -8.4 /
+        // -1.7 / +5.0 %, centre 0.03 / 0.10 / 0.22 mm from the deepest point: the ~10 mm wide
+        // tread patch sees the profile curvatures change across it (at 100 um, 80 kN, the
+        // force is 6.8 % and the area 19 % above Hertz's).
+        let hertz = standard();
+        let semi = standard().with_normal_model(NormalModel::SemiHertzian);
+        let (pose, _, _) = hertz.rigid_contact(2e-3, 0.0, 0.0, 0.0).unwrap();
+        for sink in [10e-6, 20e-6, 35e-6] {
+            let pose = WheelsetPose {
+                z: pose.z - sink,
+                ..pose
+            };
+            let (mut h, mut k) = (Patches::default(), Patches::default());
+            hertz.patches(Side::Left, &pose, 0.0, &mut h);
+            semi.patches(Side::Left, &pose, 0.0, &mut k);
+            assert_eq!(h.count, 1);
+            assert_eq!(k.count, 1);
+            let (h, k) = (h.patch[0], k.patch[0]);
+            let area = |p: &ContactPatch| std::f64::consts::PI * p.semi_axis_a * p.semi_axis_b;
+            let (e_n, e_area, shift) = (
+                k.hertz_force() / h.hertz_force() - 1.0,
+                area(&k) / area(&h) - 1.0,
+                (k.wheel_y - h.wheel_y).abs(),
+            );
+            println!(
+                "sink {sink:e}: N {:.0} / {:.0} ({e_n:+.4}), area {e_area:+.4}, centre shift {:.3} mm, p0 {:.0} / {:.0} MPa",
+                k.hertz_force(),
+                h.hertz_force(),
+                shift * 1e3,
+                k.peak_pressure() * 1e-6,
+                h.peak_pressure() * 1e-6
+            );
+            assert!(e_n.abs() < 0.05 && e_area.abs() < 0.15 && shift < 0.5e-3);
+        }
+    }
+
+    fn mirror_patches(c: &WheelRailContact) {
         let (pose, gl, gr) = c.rigid_contact(0.0, 0.0, 0.0, 0.0).unwrap();
         assert!(pose.roll.abs() < 1e-12 && (gl.gap - gr.gap).abs() < 1e-12);
         let pose = WheelsetPose {
@@ -2112,9 +2377,15 @@ mod tests {
         // conformal region (docs/contact.md); with yaw the flange-face minimum also moves by
         // ~0.2 mm where the gap is flat. Allowed (at most 3 per sweep) only on the flange
         // root / face with the deepest point itself moving more than 0.1 mm within 20 nm.
-        let c = standard();
+        // The semi-Hertzian patch is measured too (docs/contact.md): it has 4 jumps of 6-11 kN
+        // over the four sweeps where Hertz has 1 of 6 kN; its patches stop at the humps
+        // between minima, and a hump that forms inside a patch cuts it.
         let load = 33e3;
-        for (yaw, roll) in [(0.0, 0.0), (5e-3, 0.0), (-10e-3, -5e-3), (20e-3, 3e-3)] {
+        for (model, (yaw, roll)) in [NormalModel::Hertz, NormalModel::SemiHertzian]
+            .into_iter()
+            .flat_map(|m| [(0.0, 0.0), (5e-3, 0.0), (-10e-3, -5e-3), (20e-3, 3e-3)].map(|p| (m, p)))
+        {
+            let c = standard().with_normal_model(model);
             let mut prev = None::<(f64, f64, f64, f64)>;
             let (mut jumps, mut max_residual) = (0, 0.0f64);
             let mut z = c.rigid_contact(-1e-3, yaw, 0.0, 0.0).unwrap().0.z;
@@ -2161,7 +2432,7 @@ mod tests {
                 prev = Some(now);
             }
             println!(
-                "yaw {yaw} roll {roll}: y -1..-12 mm at P 33 kN, {jumps} geometric jump(s); largest bisected step elsewhere {max_residual:.0} N"
+                "{model:?} yaw {yaw} roll {roll}: y -1..-12 mm at P 33 kN, {jumps} geometric jump(s); largest bisected step elsewhere {max_residual:.0} N"
             );
             assert!(jumps <= 3, "yaw {yaw}: {jumps} jumps");
         }

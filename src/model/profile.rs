@@ -469,6 +469,7 @@ fn sample_curve(
 pub struct WheelProfile {
     profile: Profile,
     flange_tip: f64,
+    flange_back: f64,
 }
 
 impl WheelProfile {
@@ -482,10 +483,22 @@ impl WheelProfile {
                 tip = *p;
             }
         }
+        let flange_back = profile.y_range().0;
         WheelProfile {
             profile,
             flange_tip: tip.y,
+            flange_back,
         }
+    }
+
+    /// The same profile with its flange back at `y` m from the tape circle, for a file that
+    /// stops short of the flange back (the Manchester benchmark's S1002 ends at -69.61 mm;
+    /// CONTACT places it by FBPOS = -70 mm). `y` must lie inboard of the flange tip.
+    pub fn with_flange_back(mut self, y: f64) -> Self {
+        if y.is_finite() && y < self.flange_tip {
+            self.flange_back = y;
+        }
+        self
     }
 
     /// Reads a profile file in the text format (mm).
@@ -541,9 +554,10 @@ impl WheelProfile {
         self.flange_tip
     }
 
-    /// The flange back (smallest y of the profile), m from the tape circle. S1002: -0.070 m.
+    /// The flange back (the smallest y of the profile unless set by
+    /// [`WheelProfile::with_flange_back`]), m from the tape circle. S1002: -0.070 m.
     pub fn flange_back(&self) -> f64 {
-        self.profile.y_range().0
+        self.flange_back
     }
 
     /// Largest flange angle, rad: the steepest slope of the flange face between the tread
