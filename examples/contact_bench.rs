@@ -9,7 +9,7 @@ use std::hint::black_box;
 use std::time::Instant;
 
 use railwagon::model::contact::{
-    normal_force, ContactGeometry, Patches, WheelRailContact, WheelsetPose,
+    normal_force, ContactGeometry, NormalModel, Patches, WheelRailContact, WheelsetPose,
 };
 use railwagon::model::profile::{RailProfile, Side, WheelProfile};
 
@@ -26,6 +26,7 @@ fn main() {
         t0.elapsed().as_secs_f64() * 1e3
     );
 
+    let semi_hertzian = contact.clone().with_normal_model(NormalModel::SemiHertzian);
     let cases = [
         ("centred, tread", 0.0, 0.0),
         ("y = 3 mm, yaw 5 mrad", 3e-3, 5e-3),
@@ -33,40 +34,42 @@ fn main() {
         ("y = -8 mm, flange, yaw -30 mrad", -8e-3, -30e-3),
     ];
     let (batches, n) = (40usize, 5000usize);
-    for (name, y, yaw) in cases {
-        let (rest, _, _) = contact
-            .rigid_contact(y, yaw, 0.0, 0.0)
-            .expect("on the rails");
-        let pose = WheelsetPose {
-            z: rest.z - 60e-6,
-            ..rest
-        };
-        let (mut left, mut right) = (Patches::default(), Patches::default());
-        let mut sum = 0.0;
-        let mut patches = 0usize;
-        let (mut best, mut total) = (f64::INFINITY, 0.0);
-        for _ in 0..batches {
-            let t = Instant::now();
-            for k in 0..n {
-                // Vary the pose a little so nothing is hoisted out of the loop.
-                let p = WheelsetPose {
-                    z: pose.z + (k & 7) as f64 * 1e-7,
-                    ..pose
-                };
-                contact.patches(Side::Left, black_box(&p), 0.0, &mut left);
-                contact.patches(Side::Right, black_box(&p), 0.0, &mut right);
-                for q in left.as_slice().iter().chain(right.as_slice()) {
-                    sum += normal_force(q.hertz_stiffness, 1e5, q.penetration, 1e-3);
+    for (model, contact) in [("Hertz", &contact), ("semi-Hertzian", &semi_hertzian)] {
+        println!("normal problem: {model}");
+        for (name, y, yaw) in cases {
+            let (rest, _, _) = contact
+                .rigid_contact(y, yaw, 0.0, 0.0)
+                .expect("on the rails");
+            let pose = WheelsetPose {
+                z: rest.z - 60e-6,
+                ..rest
+            };
+            let (mut left, mut right) = (Patches::default(), Patches::default());
+            let mut sum = 0.0;
+            let mut patches = 0usize;
+            let (mut best, mut total) = (f64::INFINITY, 0.0);
+            for _ in 0..batches {
+                let t = Instant::now();
+                for k in 0..n {
+                    // Vary the pose a little so nothing is hoisted out of the loop.
+                    let p = WheelsetPose {
+                        z: pose.z + (k & 7) as f64 * 1e-7,
+                        ..pose
+                    };
+                    contact.patches(Side::Left, black_box(&p), 0.0, &mut left);
+                    contact.patches(Side::Right, black_box(&p), 0.0, &mut right);
+                    for q in left.as_slice().iter().chain(right.as_slice()) {
+                        sum += normal_force(q.hertz_stiffness, 1e5, q.penetration, 1e-3);
+                    }
+                    patches += left.count + right.count;
                 }
-                patches += left.count + right.count;
+                let dt = t.elapsed().as_secs_f64() / n as f64;
+                best = best.min(dt);
+                total += dt;
             }
-            let dt = t.elapsed().as_secs_f64() / n as f64;
-            best = best.min(dt);
-            total += dt;
-        }
-        black_box(sum);
-        let per_set = patches as f64 / (n * batches) as f64;
-        println!(
+            black_box(sum);
+            let per_set = patches as f64 / (n * batches) as f64;
+            println!(
             "{name:34}: {:.3} us per wheelset (2 wheels; mean {:.3}), {:.3} us per wheel, {:.2} patches per wheelset, {:.3} us per patch",
             best * 1e6,
             total / batches as f64 * 1e6,
@@ -74,6 +77,7 @@ fn main() {
             per_set,
             best / per_set.max(1e-9) * 1e6
         );
+        }
     }
     // A lifted wheelset: the search alone, no patch.
     let lifted = WheelsetPose {
