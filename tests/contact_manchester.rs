@@ -264,9 +264,9 @@ fn manchester_a22_normal_contact_hertz() {
 
 #[test]
 fn manchester_a22_normal_contact_semi_hertzian() {
-    // Measured: approach 11.0 % (right case 11), angle 1.1 %, peak pressure 10.3 % (right case
-    // 2, 0.5 mm: CONTACT's patch spans the tread and the flange root, and ours, 1 mm away, is
-    // now asserted).
+    // Measured: approach 11.0 % (right case 11), angle 1.1 %, peak pressure 8.3 % (right case
+    // 2, 0.5 mm: CONTACT's patch spans the tread and the flange root; our centre of pressure,
+    // 1.3 mm away, is asserted, where Hertz's deepest point, 2.5 mm away, is not).
     let Some(dir) = data_dir() else { return };
     run_benchmark(&dir, NormalModel::SemiHertzian);
 }

@@ -155,7 +155,7 @@ impl ContactPatch {
 pub const MAX_PATCHES: usize = 3;
 
 /// Passes of the fixed point that calibrates the semi-Hertzian virtual penetration.
-const CALIBRATION_PASSES: usize = 3;
+const CALIBRATION_PASSES: usize = 2;
 
 /// How the normal problem of each patch is solved.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -1295,12 +1295,13 @@ impl WheelRailContact {
                 contact_angle: gamma,
             })
         };
-        let first_step = (0.6 * hertz.semi_axis_b).max(0.2e-3);
+        // About the half-width, but short enough not to step over a hump into another basin.
+        let first_step = (0.6 * hertz.semi_axis_b).clamp(0.2e-3, 1e-3);
         let delta = hertz.penetration;
         let a_curv = 0.5 / (origin.radius * (1.0 + origin.radius_slope.powi(2)).sqrt());
         // Hertz-calibrated ratios for the ellipse equivalent to the real gap: the lateral
         // curvature B = eps_y delta / w^2 of the region's half-width w, then eps from Hertz for
-        // (A, B); a few passes of this fixed point (one for a gap that is quadratic). The
+        // (A, B); two passes of this fixed point (one is exact for a quadratic gap). The
         // authors' single 0.55 is 5 % off Hertz's force and 12 % off its peak pressure for the
         // tread's ellipses (kik_piotrowski tests) and 27 % off CONTACT's on the flange.
         let mut ratios = VirtualPenetration::hertzian(a_curv, hertz.semi_axis_a, delta)
@@ -2377,9 +2378,10 @@ mod tests {
         // conformal region (docs/contact.md); with yaw the flange-face minimum also moves by
         // ~0.2 mm where the gap is flat. Allowed (at most 3 per sweep) only on the flange
         // root / face with the deepest point itself moving more than 0.1 mm within 20 nm.
-        // The semi-Hertzian patch is measured too (docs/contact.md): it has 4 jumps of 6-11 kN
-        // over the four sweeps where Hertz has 1 of 6 kN; its patches stop at the humps
-        // between minima, and a hump that forms inside a patch cuts it.
+        // The semi-Hertzian patch is measured too (docs/contact.md): 4 jumps of 4-11 kN over
+        // the four sweeps where Hertz has 1 of 6 kN. Its patches stop at the humps between
+        // minima: a flange-face minimum that the scan finds only once it is nearly as deep as
+        // the root's cuts the root's patch, and a merge lets the survivor's patch grow.
         let load = 33e3;
         for (model, (yaw, roll)) in [NormalModel::Hertz, NormalModel::SemiHertzian]
             .into_iter()
