@@ -243,7 +243,7 @@ fn bad_arguments_are_errors_with_messages() {
         assert!(messages(&log).contains("value reference 999 does not exist"));
         let mut i = 0;
         assert_eq!(fmi2GetInteger(c, &VR_SPEED, 1, &mut i), ERROR);
-        assert!(messages(&log).contains("is a Real, not a Integer"));
+        assert!(messages(&log).contains("is a Real, not an Integer"));
         assert_eq!(fmi2SetReal(c, &vr("x"), 1, &1.0), ERROR); // in error state now
         fmi2FreeInstance(c);
     }
@@ -422,6 +422,140 @@ fn reset_restores_start_values() {
         // Start value 40 m/s again (modelDescription start="40.0").
         assert_eq!(get_real(c, VR_SPEED), (OK, 40.0));
         assert_eq!(get_real(c, vr("x")), (OK, 0.0));
+        fmi2FreeInstance(c);
+    }
+}
+
+#[test]
+fn set_fmu_state_after_an_error_restarts_the_run() {
+    // Regression: fmi2SetFMUstate (and the other FMU-state calls) were refused in the error
+    // state, but FMI 2.0 section 2.1.3 names exactly that as the way to go on after fmi2Error.
+    let log = Log::default();
+    let c = instantiate(&log, &guid());
+    unsafe {
+        assert_eq!(fmi2SetReal(c, &VR_SPEED, 1, &10.0), OK);
+        initialise(c);
+        assert_eq!(fmi2DoStep(c, 0.0, 0.25, 1), OK);
+        let mut state: fmi2FMUstate = null_mut();
+        assert_eq!(fmi2GetFMUstate(c, &mut state), OK);
+        let mut size = 0usize;
+        assert_eq!(fmi2SerializedFMUstateSize(c, state, &mut size), OK);
+        let mut blob = vec![0 as fmi2Byte; size];
+        assert_eq!(fmi2SerializeFMUstate(c, state, blob.as_mut_ptr(), size), OK);
+        // A communication point that does not match: fmi2Error, the instance is in error.
+        assert_eq!(fmi2DoStep(c, 7.0, 0.25, 1), ERROR);
+        assert_eq!(fmi2DoStep(c, 0.25, 0.25, 1), ERROR);
+        // A stored state still sizes, serializes and restores; the run goes on from 0.25 s.
+        let mut again = 0usize;
+        assert_eq!(fmi2SerializedFMUstateSize(c, state, &mut again), OK);
+        assert_eq!(again, size);
+        assert_eq!(fmi2SetFMUstate(c, state), OK, "{}", messages(&log));
+        assert_eq!(fmi2DoStep(c, 0.25, 0.25, 1), OK);
+        assert_eq!(get_real(c, vr("x")), (OK, 5.0));
+        // Same through a deserialized state after another error.
+        assert_eq!(fmi2DoStep(c, 9.0, 0.25, 1), ERROR);
+        let mut restored: fmi2FMUstate = null_mut();
+        assert_eq!(
+            fmi2DeSerializeFMUstate(c, blob.as_ptr(), size, &mut restored),
+            OK,
+            "{}",
+            messages(&log)
+        );
+        assert_eq!(fmi2SetFMUstate(c, restored), OK);
+        assert_eq!(fmi2DoStep(c, 0.25, 0.75, 1), OK);
+        assert_eq!(get_real(c, vr("x")), (OK, 10.0));
+        // An FMU state is not taken in the error state (it would be an erroneous one).
+        assert_eq!(fmi2DoStep(c, 9.0, 0.25, 1), ERROR);
+        let mut bad: fmi2FMUstate = null_mut();
+        assert_eq!(fmi2GetFMUstate(c, &mut bad), ERROR);
+        assert!(bad.is_null());
+        assert_eq!(fmi2FreeFMUstate(c, &mut state), OK);
+        assert_eq!(fmi2FreeFMUstate(c, &mut restored), OK);
+        fmi2FreeInstance(c);
+    }
+}
+
+#[test]
+fn communication_point_half_a_second_off_at_unix_start_time_is_refused() {
+    // Regression: the tolerance on currentCommunicationPoint was 1e-9 of the time, 1.7 s at a
+    // Unix-time start of 1.7e9 s, so a master half a second off was silently accepted.
+    let log = Log::default();
+    let c = instantiate(&log, &guid());
+    let t0 = 1.7e9;
+    unsafe {
+        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, t0, 0, 0.0), OK);
+        assert_eq!(fmi2EnterInitializationMode(c), OK);
+        assert_eq!(fmi2ExitInitializationMode(c), OK);
+        assert_eq!(fmi2DoStep(c, t0, 0.01, 1), OK);
+        // The importer's own rounding of t0 + h is accepted.
+        assert_eq!(fmi2DoStep(c, t0 + 0.01, 0.01, 1), OK, "{}", messages(&log));
+        assert_eq!(fmi2DoStep(c, t0 + 0.02 + 0.5, 0.01, 1), ERROR);
+        assert!(messages(&log).contains("differs from the instance's time"));
+        fmi2FreeInstance(c);
+    }
+}
+
+#[test]
+fn declared_min_and_max_are_accepted_and_values_beyond_are_refused() {
+    // Regression: speed declared min="0.0" (inclusive in FMI) while the model refuses
+    // speed = 0, so a tool sweeping a parameter over its declared range got fmi2Error at min.
+    // Now every Real/Integer parameter takes its declared min and max and refuses the
+    // next value beyond either.
+    use railwagon::fmi2::variables::{variables, Binding, ParameterAccess};
+    for (k, row) in variables().iter().enumerate() {
+        let Binding::Parameter(access) = row.binding else {
+            continue;
+        };
+        let vr = k as u32;
+        let try_set = |value: f64| -> fmi2Status {
+            let log = Log::default();
+            let c = instantiate(&log, &guid());
+            let s = unsafe {
+                match access {
+                    ParameterAccess::Real(..) => fmi2SetReal(c, &vr, 1, &value),
+                    ParameterAccess::Integer(..) => {
+                        let i = value as i32;
+                        fmi2SetInteger(c, &vr, 1, &i)
+                    }
+                    _ => unreachable!(),
+                }
+            };
+            if s != OK {
+                assert!(messages(&log).contains(&row.name), "{}", messages(&log));
+            }
+            unsafe { fmi2FreeInstance(c) };
+            s
+        };
+        // The next value beyond a bound: the neighbouring double, or the next integer.
+        let real = matches!(access, ParameterAccess::Real(..));
+        if !real && !matches!(access, ParameterAccess::Integer(..)) {
+            continue;
+        }
+        if let Some(min) = row.min {
+            let below = if real { min.next_down() } else { min - 1.0 };
+            assert_eq!(try_set(min), OK, "{} at its declared min {min}", row.name);
+            assert_eq!(try_set(below), ERROR, "{} below min", row.name);
+        }
+        if let Some(max) = row.max {
+            let above = if real { max.next_up() } else { max + 1.0 };
+            assert_eq!(try_set(max), OK, "{} at its declared max {max}", row.name);
+            assert_eq!(try_set(above), ERROR, "{} above max", row.name);
+        }
+    }
+}
+
+#[test]
+fn outputs_in_error_state_without_a_simulation_are_refused() {
+    // Regression: after a refused parameter in the instantiated state, fmi2GetReal(x) built
+    // a whole simulation from the start values and answered 0 for a run that never began.
+    let log = Log::default();
+    let c = instantiate(&log, &guid());
+    unsafe {
+        assert_eq!(fmi2SetReal(c, &VR_SPEED, 1, &-1.0), ERROR);
+        assert_eq!(get_real(c, vr("x")).0, ERROR);
+        assert!(messages(&log).contains("no simulation was initialised"));
+        // Parameters are still readable there.
+        assert_eq!(get_real(c, VR_SPEED), (OK, 40.0));
         fmi2FreeInstance(c);
     }
 }

@@ -91,10 +91,16 @@ pub struct Instance {
     strings: Vec<CString>,
 }
 
-/// The model time beyond which a communication point is taken as different from the
-/// instance's time: relative 1e-9, enough for the rounding of `t + h` in an importer.
-fn same_time(a: f64, b: f64) -> bool {
-    (a - b).abs() <= 1e-9 * a.abs().max(b.abs()).max(1.0)
+/// Whether the times `a` and `b` are one communication point, for a step of `step` s.
+/// They may differ by the rounding of `t + h` in an importer: relative 1e-9, but at most a
+/// thousandth of the step, so that a large start time (Unix time, 1.7e9 s) does not widen
+/// the tolerance to seconds; and never less than 64 ulps of the time itself.
+fn same_time(a: f64, b: f64, step: f64) -> bool {
+    let scale = a.abs().max(b.abs());
+    let tolerance = (1e-9 * scale.max(1.0))
+        .min(1e-3 * step.abs())
+        .max(64.0 * f64::EPSILON * scale);
+    (a - b).abs() <= tolerance
 }
 
 impl Instance {
@@ -234,9 +240,10 @@ impl Instance {
         match variable(vr) {
             None => Err(self.error(&format!("value reference {vr} does not exist"))),
             Some(row) if row.ty.element() != want => Err(self.error(&format!(
-                "value reference {vr} ({}) is a {}, not a {want}",
+                "value reference {vr} ({}) is a {}, not {} {want}",
                 row.name,
-                row.ty.element()
+                row.ty.element(),
+                if want == "Integer" { "an" } else { "a" }
             ))),
             Some(row) => Ok(row),
         }
@@ -246,6 +253,19 @@ impl Instance {
         &mut self,
         row: &Variable,
     ) -> Result<&crate::model::simulation::Outputs, Status> {
+        // The simulation is built lazily only in initialization mode (FMI 2.0: outputs are
+        // computable there). In any other state a missing or stale simulation means
+        // fmi2ExitInitializationMode never succeeded: there are no outputs to give, and
+        // building one now (from whatever parameters are set) would invent them.
+        let missing = self.now.stale || self.now.simulation.is_none();
+        if missing && self.now.machine != MachineState::InitializationMode {
+            return Err(self.error(&format!(
+                "cannot give {}: no simulation was initialised in this run (state {}; \
+                 fmi2ExitInitializationMode did not succeed)",
+                row.name,
+                self.now.machine.name()
+            )));
+        }
         if let Err(e) = self.simulation() {
             let message = format!("cannot compute {}: {e}", row.name);
             return Err(self.error(&message));
@@ -331,13 +351,42 @@ impl Instance {
         }
     }
 
-    /// Applies `write` to the parameters, validates, and reverts on a range error.
-    fn set_checked(&mut self, write: impl FnOnce(&mut Parameters)) -> Status {
+    /// Why `value` of `vr` lies outside the row's declared min/max, if it does. The XML's
+    /// bounds are part of the contract: a value beyond them is refused even where the
+    /// model's own check would take it (a test keeps the two equal; this keeps the XML
+    /// honest if they drift).
+    fn beyond_declared_range(vr: u32, value: f64) -> Option<String> {
+        let row = variable(vr)?;
+        // NaN is beyond every bound.
+        let within = row.min.is_none_or(|m| value >= m) && row.max.is_none_or(|m| value <= m);
+        (!within).then(|| {
+            let bound = |b: Option<f64>| b.map_or_else(|| "none".to_owned(), |v| format!("{v:?}"));
+            format!(
+                "{} = {value:?} is outside its declared range (modelDescription.xml min = {}, max = {}); not set",
+                row.name,
+                bound(row.min),
+                bound(row.max)
+            )
+        })
+    }
+
+    /// Applies `write` to the parameters, validates (the model's check, then the declared
+    /// range of `vr` for `value`), and reverts on a range error.
+    fn set_checked(
+        &mut self,
+        vr: u32,
+        value: Option<f64>,
+        write: impl FnOnce(&mut Parameters),
+    ) -> Status {
         let before = self.now.parameters.clone();
         write(&mut self.now.parameters);
         if let Err(e) = self.now.parameters.validate() {
             self.now.parameters = before;
             return self.error(&e.to_string());
+        }
+        if let Some(message) = value.and_then(|v| Self::beyond_declared_range(vr, v)) {
+            self.now.parameters = before;
+            return self.error(&message);
         }
         if self.now.parameters != before {
             self.now.stale = true;
@@ -348,7 +397,9 @@ impl Instance {
     /// fmi2SetReal for one value reference.
     pub fn set_real(&mut self, vr: u32, value: f64) -> Status {
         match self.settable(vr, "Real") {
-            Ok(ParameterAccess::Real(_, set)) => self.set_checked(|p| set(p, value)),
+            Ok(ParameterAccess::Real(_, set)) => {
+                self.set_checked(vr, Some(value), |p| set(p, value))
+            }
             Ok(_) => self.error(&format!("value reference {vr} is not a Real")),
             Err(s) => s,
         }
@@ -357,7 +408,9 @@ impl Instance {
     /// fmi2SetInteger for one value reference.
     pub fn set_integer(&mut self, vr: u32, value: i32) -> Status {
         match self.settable(vr, "Integer") {
-            Ok(ParameterAccess::Integer(_, set)) => self.set_checked(|p| set(p, value)),
+            Ok(ParameterAccess::Integer(_, set)) => {
+                self.set_checked(vr, Some(f64::from(value)), |p| set(p, value))
+            }
             Ok(_) => self.error(&format!("value reference {vr} is not an Integer")),
             Err(s) => s,
         }
@@ -366,7 +419,7 @@ impl Instance {
     /// fmi2SetBoolean for one value reference.
     pub fn set_boolean(&mut self, vr: u32, value: bool) -> Status {
         match self.settable(vr, "Boolean") {
-            Ok(ParameterAccess::Boolean(_, set)) => self.set_checked(|p| set(p, value)),
+            Ok(ParameterAccess::Boolean(_, set)) => self.set_checked(vr, None, |p| set(p, value)),
             Ok(_) => self.error(&format!("value reference {vr} is not a Boolean")),
             Err(s) => s,
         }
@@ -375,7 +428,7 @@ impl Instance {
     /// fmi2SetString for one value reference.
     pub fn set_string(&mut self, vr: u32, value: &str) -> Status {
         match self.settable(vr, "String") {
-            Ok(ParameterAccess::String(_, set)) => self.set_checked(|p| set(p, value)),
+            Ok(ParameterAccess::String(_, set)) => self.set_checked(vr, None, |p| set(p, value)),
             Ok(_) => self.error(&format!("value reference {vr} is not a String")),
             Err(s) => s,
         }
@@ -397,14 +450,14 @@ impl Instance {
             ));
         }
         let time = self.time();
-        if !same_time(current, time) {
+        if !same_time(current, time, step) {
             return self.error(&format!(
                 "fmi2DoStep: currentCommunicationPoint = {current} differs from the instance's time {time}"
             ));
         }
         if let Some(stop) = self.now.experiment.stop_time {
             let end = current + step;
-            if end > stop && !same_time(end, stop) {
+            if end > stop && !same_time(end, stop, step) {
                 return self.error(&format!(
                     "fmi2DoStep: step to {end} goes beyond stopTime = {stop}"
                 ));

@@ -31,7 +31,12 @@ pub const FORMAT_VERSION: u32 = 1;
 /// Why a blob was refused.
 #[derive(Debug, PartialEq)]
 pub enum DecodeError {
-    /// Shorter than the fixed header, or its size field disagrees with its length.
+    /// Shorter than the smallest possible blob (header and checksum).
+    TooShort {
+        /// Bytes given.
+        given: usize,
+    },
+    /// Its size field disagrees with its length (truncated or padded).
     Size {
         /// Bytes given.
         given: usize,
@@ -64,6 +69,12 @@ pub enum DecodeError {
 impl fmt::Display for DecodeError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
+            DecodeError::TooShort { given } => write!(
+                f,
+                "serialized state has {given} bytes, fewer than the {} of the smallest RailWagon FMU state: \
+                 truncated or not one",
+                HEADER + 8
+            ),
             DecodeError::Size { given, announced } => write!(
                 f,
                 "serialized state has {given} bytes but announces {announced}"
@@ -182,10 +193,7 @@ impl<'a> Reader<'a> {
 /// Checks and reads a blob.
 pub fn decode(data: &[u8]) -> Result<Decoded<'_>, DecodeError> {
     if data.len() < HEADER + 8 {
-        return Err(DecodeError::Size {
-            given: data.len(),
-            announced: 0,
-        });
+        return Err(DecodeError::TooShort { given: data.len() });
     }
     if &data[..8] != MAGIC {
         return Err(DecodeError::Magic);
@@ -302,12 +310,29 @@ mod tests {
             bad[i] ^= 0x5a;
             assert!(decode(&bad).is_err(), "corruption at byte {i} not detected");
         }
-        assert!(matches!(decode(&blob[..10]), Err(DecodeError::Size { .. })));
+        assert!(matches!(
+            decode(&blob[..10]),
+            Err(DecodeError::TooShort { .. })
+        ));
         assert!(matches!(
             decode(&blob[..blob.len() - 1]),
             Err(DecodeError::Size { .. })
         ));
         assert!(matches!(decode(&[0u8; 64]), Err(DecodeError::Magic)));
+    }
+
+    #[test]
+    fn empty_blob_message_says_too_short_not_announces_zero() {
+        // Regression: an empty or tiny blob was reported as "has 0 bytes but announces 0".
+        for n in [0, 1, HEADER + 7] {
+            let e = decode(&encode(&sample())[..n]).err().unwrap();
+            assert_eq!(e, DecodeError::TooShort { given: n });
+            let text = e.to_string();
+            assert!(
+                text.contains("fewer than") && !text.contains("announces"),
+                "{text}"
+            );
+        }
     }
 
     #[test]

@@ -17,7 +17,8 @@ pub enum MachineState {
     StepFailed,
     /// After fmi2Terminate.
     Terminated,
-    /// A call returned fmi2Error: only get, reset and free remain.
+    /// A call returned fmi2Error: only get, reset, free and restoring a stored FMU state
+    /// (fmi2SetFMUstate, FMI 2.0 section 2.1.3) remain.
     Error,
     /// A call returned fmi2Fatal (a panic was caught): nothing but fmi2FreeInstance remains.
     Fatal,
@@ -98,7 +99,7 @@ pub enum Call {
 
 impl Call {
     /// States in which the call is legal (FMI 2.0 figure 10, with the rule of this FMU
-    /// that after fmi2Error only get, reset and free remain).
+    /// that after fmi2Error only get, reset, free and restoring a stored FMU state remain).
     fn allowed(self) -> u16 {
         match self {
             Call::SetDebugLogging => ALIVE | ERROR,
@@ -112,11 +113,15 @@ impl Call {
             Call::Reset => ALIVE | ERROR,
             Call::GetVariable => INIT | STEP_COMPLETE | STEP_FAILED | TERMINATED | ERROR,
             Call::SetVariable => INSTANTIATED | INIT | STEP_COMPLETE,
-            Call::GetFMUstate
-            | Call::SetFMUstate
+            // An FMU state taken in *error* would be an erroneous one: refused.
+            Call::GetFMUstate => ALIVE,
+            // FMI 2.0 section 2.1.3: after fmi2Error "it can be tried to restart the
+            // simulation from a formerly stored FMU state by calling fmi2SetFMUstate", so
+            // restoring (and handling stored states) must stay possible in *error*.
+            Call::SetFMUstate
             | Call::SerializedFMUstateSize
             | Call::SerializeFMUstate
-            | Call::DeSerializeFMUstate => ALIVE,
+            | Call::DeSerializeFMUstate => ALIVE | ERROR,
             Call::FreeFMUstate => ALIVE | ERROR,
             Call::GetDirectionalDerivative => INIT | STEP_COMPLETE | STEP_FAILED | TERMINATED,
             Call::SetRealInputDerivatives => INSTANTIATED | INIT | STEP_COMPLETE,
@@ -187,7 +192,7 @@ mod tests {
     }
 
     #[test]
-    fn after_error_only_get_reset_free() {
+    fn after_error_only_get_reset_free_and_restore_a_stored_state() {
         let allowed: Vec<Call> = [
             Call::SetDebugLogging,
             Call::FreeInstance,
@@ -200,6 +205,10 @@ mod tests {
             Call::SetVariable,
             Call::GetFMUstate,
             Call::SetFMUstate,
+            Call::FreeFMUstate,
+            Call::SerializedFMUstateSize,
+            Call::SerializeFMUstate,
+            Call::DeSerializeFMUstate,
             Call::DoStep,
             Call::GetStatus,
         ]
@@ -213,6 +222,11 @@ mod tests {
                 Call::FreeInstance,
                 Call::Reset,
                 Call::GetVariable,
+                Call::SetFMUstate,
+                Call::FreeFMUstate,
+                Call::SerializedFMUstateSize,
+                Call::SerializeFMUstate,
+                Call::DeSerializeFMUstate,
                 Call::GetStatus
             ]
         );

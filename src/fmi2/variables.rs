@@ -304,7 +304,9 @@ fn build() -> Vec<Variable> {
             "speed",
             Type::Real(Some(&VELOCITY)),
             "Wagon speed along the track, m/s (must be > 0)",
-            Some(0.0),
+            // speed > 0 is strict and XML min is inclusive: the smallest positive normal
+            // double (declaring 0 promised a value the model refuses).
+            Some(f64::MIN_POSITIVE),
             Some(simulation::SPEED_MAX),
             P::Real(|p| p.speed, |p, v| p.speed = v),
         ),
