@@ -916,6 +916,30 @@ mod tests {
     }
 
     #[test]
+    fn fmu_state_can_be_freed_after_a_panic() {
+        // Regression: fmi2FreeFMUstate was refused in the fatal state, so every FMU state an
+        // importer held when the instance panicked leaked.
+        let resources = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("resources");
+        let inst = Box::new(Instance::new(
+            Logger::new(None, std::ptr::null_mut(), CString::default(), false),
+            resources,
+        ));
+        let c: fmi2Component = Box::into_raw(inst).cast();
+        let mut state: fmi2FMUstate = std::ptr::null_mut();
+        unsafe {
+            assert_eq!(fmi2GetFMUstate(c, &mut state), Status::Ok.code());
+            assert_eq!(
+                guarded(c, None, "test", |_| panic!("boom")),
+                Status::Fatal.code()
+            );
+            assert_eq!(fmi2SetFMUstate(c, state), Status::Error.code());
+            assert_eq!(fmi2FreeFMUstate(c, &mut state), Status::Ok.code());
+            assert!(state.is_null());
+            fmi2FreeInstance(c);
+        }
+    }
+
+    #[test]
     fn null_instance_is_an_error_not_a_crash() {
         unsafe {
             assert_eq!(

@@ -194,6 +194,15 @@ impl Instance {
                 ));
             }
         }
+        if let Some(t) = tolerance {
+            self.log(
+                Status::Ok,
+                &format!(
+                    "fmi2SetupExperiment: tolerance = {t:?} is not used: the Newmark-beta integrator \
+                     takes fixed steps of internal_step"
+                ),
+            );
+        }
         self.now.experiment = Experiment {
             start_time,
             stop_time,

@@ -122,7 +122,8 @@ impl Call {
             | Call::SerializedFMUstateSize
             | Call::SerializeFMUstate
             | Call::DeSerializeFMUstate => ALIVE | ERROR,
-            Call::FreeFMUstate => ALIVE | ERROR,
+            // Like fmi2FreeInstance: freeing a state is always safe, refusing it leaks it.
+            Call::FreeFMUstate => ALIVE | ERROR | FATAL,
             Call::GetDirectionalDerivative => INIT | STEP_COMPLETE | STEP_FAILED | TERMINATED,
             Call::SetRealInputDerivatives => INSTANTIATED | INIT | STEP_COMPLETE,
             Call::GetRealOutputDerivatives => STEP_COMPLETE | STEP_FAILED | TERMINATED,
@@ -233,6 +234,8 @@ mod tests {
         assert!(!Call::Reset.is_allowed_in(MachineState::Fatal));
         assert!(!Call::GetVariable.is_allowed_in(MachineState::Fatal));
         assert!(Call::FreeInstance.is_allowed_in(MachineState::Fatal));
+        assert!(Call::FreeFMUstate.is_allowed_in(MachineState::Fatal));
+        assert!(!Call::SetFMUstate.is_allowed_in(MachineState::Fatal));
     }
 
     #[test]
