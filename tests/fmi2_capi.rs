@@ -559,3 +559,31 @@ fn outputs_in_error_state_without_a_simulation_are_refused() {
         fmi2FreeInstance(c);
     }
 }
+
+#[test]
+fn fmu_state_freed_twice_or_by_another_instance_is_an_error_not_a_double_free() {
+    // The states an instance made are registered with it: freeing a copy of an already
+    // freed pointer, or another instance's state, is refused without touching the memory;
+    // fmi2FreeInstance frees the states never freed (the RSS check is in test_audit.py).
+    let log = Log::default();
+    let a = instantiate(&log, &guid());
+    let b = instantiate(&log, &guid());
+    unsafe {
+        let mut state: fmi2FMUstate = null_mut();
+        assert_eq!(fmi2GetFMUstate(a, &mut state), OK);
+        let mut copy = state;
+        let mut other = state;
+        // b may restore a's state (a value), but not free it.
+        assert_eq!(fmi2SetFMUstate(b, state), OK);
+        assert_eq!(fmi2FreeFMUstate(b, &mut other), ERROR);
+        assert!(messages(&log).contains("not a live FMU state of this instance"));
+        // Left for fmi2FreeInstance.
+        let mut kept: fmi2FMUstate = null_mut();
+        assert_eq!(fmi2GetFMUstate(a, &mut kept), OK);
+        assert_eq!(fmi2FreeFMUstate(a, &mut state), OK);
+        assert!(state.is_null());
+        assert_eq!(fmi2FreeFMUstate(a, &mut copy), ERROR);
+        fmi2FreeInstance(a);
+        fmi2FreeInstance(b);
+    }
+}

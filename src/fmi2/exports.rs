@@ -281,6 +281,12 @@ pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
                 inst.log(Status::Ok, "fmi2FreeInstance");
             }
             inst.tag = 0;
+            for state in inst.states.drain(..) {
+                // SAFETY: each registered pointer came from Box::into_raw below and is
+                // removed from the list when freed, so it is freed exactly once.
+                let mut state = Box::from_raw(state);
+                state.tag = 0;
+            }
             drop(Box::from_raw(c.cast::<Instance>()));
         }
     }));
@@ -550,6 +556,16 @@ pub unsafe extern "C" fn fmi2SetString(
 
 // ---- FMU states -------------------------------------------------------------------------
 
+/// A new FMU state holding `snapshot`, registered with the instance that made it.
+fn new_state(inst: &mut Instance, snapshot: super::instance::Snapshot) -> fmi2FMUstate {
+    let ptr = Box::into_raw(Box::new(FmuState {
+        tag: STATE_TAG,
+        snapshot,
+    }));
+    inst.states.push(ptr);
+    ptr.cast()
+}
+
 /// Saves the instance's state (a new one, or into `*FMUstate` if it is one already).
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetFMUstate(
@@ -562,11 +578,7 @@ pub unsafe extern "C" fn fmi2GetFMUstate(
         };
         let snapshot = inst.snapshot();
         if slot.is_null() {
-            *slot = Box::into_raw(Box::new(FmuState {
-                tag: STATE_TAG,
-                snapshot,
-            }))
-            .cast();
+            *slot = new_state(inst, snapshot);
         } else if let Some(existing) = fmu_state(*slot) {
             existing.snapshot = snapshot;
         } else {
@@ -607,15 +619,20 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
         if slot.is_null() {
             return Status::Ok;
         }
-        match fmu_state(*slot) {
-            Some(s) => {
-                s.tag = 0;
-                drop(Box::from_raw(slot.cast::<FmuState>()));
-                *slot = std::ptr::null_mut();
-                Status::Ok
-            }
-            None => inst.error("fmi2FreeFMUstate: *FMUstate is not an FMU state of this FMU"),
-        }
+        let ptr = slot.cast::<FmuState>();
+        let Some(k) = inst.states.iter().position(|&p| p == ptr) else {
+            return inst.error(
+                "fmi2FreeFMUstate: *FMUstate is not a live FMU state of this instance \
+                 (made by another instance, or already freed)",
+            );
+        };
+        inst.states.swap_remove(k);
+        // SAFETY: registered by `new_state` and just removed from the list: freed once.
+        let mut state = Box::from_raw(ptr);
+        state.tag = 0;
+        drop(state);
+        *slot = std::ptr::null_mut();
+        Status::Ok
     })
 }
 
@@ -697,11 +714,7 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
                 Err(e) => return inst.error(&format!("fmi2DeSerializeFMUstate: {e}")),
             };
             if slot.is_null() {
-                *slot = Box::into_raw(Box::new(FmuState {
-                    tag: STATE_TAG,
-                    snapshot,
-                }))
-                .cast();
+                *slot = new_state(inst, snapshot);
             } else if let Some(existing) = fmu_state(*slot) {
                 existing.snapshot = snapshot;
             } else {

@@ -89,6 +89,11 @@ pub struct Instance {
     pub now: Snapshot,
     /// Strings returned by the last fmi2GetString, kept alive until the next one.
     strings: Vec<CString>,
+    /// FMU states made by this instance (fmi2GetFMUstate, fmi2DeSerializeFMUstate) and not
+    /// yet freed: fmi2FreeInstance frees them (FMI 2.0: it "frees all the allocated memory
+    /// ... allocated by the functions of the FMU interface"), so a master that never
+    /// calls fmi2FreeFMUstate does not leak a whole simulation per state.
+    pub states: Vec<*mut FmuState>,
 }
 
 /// Whether the times `a` and `b` are one communication point, for a step of `step` s.
@@ -112,6 +117,7 @@ impl Instance {
             resources,
             now: Snapshot::start(),
             strings: Vec::new(),
+            states: Vec::new(),
         }
     }
 

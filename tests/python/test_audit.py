@@ -109,3 +109,38 @@ def test_speed_grade_rail_sweep_gives_finite_outputs(md, slave_factory, vrs):
                 bad = [md.modelVariables[r].name for r, v in zip(reals, y) if not math.isfinite(v)]
                 assert bad == [], (speed, grade, rail, bad)
                 s.terminate()
+
+
+def _rss_kib():
+    import os
+    with open("/proc/self/statm") as f:
+        return int(f.read().split()[1]) * os.sysconf("SC_PAGE_SIZE") // 1024
+
+
+def test_free_instance_frees_the_fmu_states_never_freed(md, unzipdir, vrs):
+    # A state holds a whole simulation (about 95 KiB). A master that takes states and frees
+    # the instance without fmi2FreeFMUstate leaked them all (FMI 2.0: fmi2FreeInstance frees
+    # everything the FMU allocated).
+    from conftest import make_slave
+    s = make_slave(md, unzipdir)
+    s.fmi2FreeInstance(s.component)
+
+    def cycle():
+        s.instantiate()
+        s.setupExperiment(startTime=0.0)
+        s.enterInitializationMode()
+        s.exitInitializationMode()
+        s.doStep(currentCommunicationPoint=0.0, communicationStepSize=0.001)
+        for _ in range(4):
+            s.getFMUstate()
+        s.fmi2FreeInstance(s.component)
+
+    for _ in range(5):
+        cycle()
+    before = _rss_kib()
+    for _ in range(25):
+        cycle()
+    growth = _rss_kib() - before
+    s.freeLibrary()
+    # 25 cycles x 4 states x ~95 KiB = ~9.5 MiB if leaked.
+    assert growth < 3 * 1024, f"RSS grew by {growth} KiB"
