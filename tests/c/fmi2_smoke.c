@@ -73,6 +73,9 @@ int main(int argc, char **argv) {
     LOAD(fmi2DoStep)
     LOAD(fmi2Terminate)
     LOAD(fmi2FreeInstance)
+    LOAD(fmi2GetFMUstate)
+    LOAD(fmi2SetFMUstate)
+    LOAD(fmi2FreeFMUstate)
 
     CHECK(strcmp(fmi2GetVersion_(), fmi2Version) == 0);
     CHECK(strcmp(fmi2GetTypesPlatform_(), fmi2TypesPlatform) == 0);
@@ -106,9 +109,18 @@ int main(int argc, char **argv) {
     CHECK(fmi2GetReal_(c, &vr_x, 1, &x) == fmi2OK);
     /* x = V t = 20 m/s * 0.1 s = 2 m (rounding of ten additions of 0.01 only). */
     CHECK(fabs(x - 2.0) < 1e-12);
+    fmi2FMUstate saved = NULL;
+    CHECK(fmi2GetFMUstate_(c, &saved) == fmi2OK && saved != NULL);
     /* An illegal call is an error, not a crash. */
     CHECK(fmi2SetupExperiment_(c, fmi2False, 0.0, 0.0, fmi2False, 0.0) == fmi2Error);
-    CHECK(fmi2Terminate_(c) == fmi2Error); /* error state: only get, reset, free */
+    CHECK(fmi2Terminate_(c) == fmi2Error); /* error state: only get, reset, free, restore */
+    /* FMI 2.0 section 2.1.3: after fmi2Error the run restarts from a stored FMU state. */
+    CHECK(fmi2SetFMUstate_(c, saved) == fmi2OK);
+    CHECK(fmi2DoStep_(c, t, h, fmi2True) == fmi2OK);
+    CHECK(fmi2GetReal_(c, &vr_x, 1, &x) == fmi2OK);
+    CHECK(fabs(x - 2.2) < 1e-12);
+    CHECK(fmi2FreeFMUstate_(c, &saved) == fmi2OK && saved == NULL);
+    CHECK(fmi2Terminate_(c) == fmi2OK);
     fmi2FreeInstance_(c);
     fmi2FreeInstance_(NULL);
     CHECK(environment_ok);
