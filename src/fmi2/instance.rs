@@ -521,6 +521,22 @@ impl Instance {
     pub fn deserialize(&self, data: &[u8]) -> Result<Snapshot, String> {
         let decoded = serial::decode(data).map_err(|e| e.to_string())?;
         let mut snapshot = decoded.snapshot;
+        // The checksum guards against corruption, not against a blob written by something
+        // else: the parameters and the state must make sense before they are taken.
+        snapshot
+            .parameters
+            .validate()
+            .map_err(|e| format!("serialized state holds an invalid parameter: {e}"))?;
+        let needs_simulation = matches!(
+            snapshot.machine,
+            MachineState::StepComplete | MachineState::StepFailed | MachineState::Terminated
+        );
+        if needs_simulation && decoded.simulation_state.is_none() {
+            return Err(format!(
+                "serialized state is in state {} but holds no simulation",
+                snapshot.machine.name()
+            ));
+        }
         if let Some(state) = decoded.simulation_state {
             let mut simulation = Simulation::new(&snapshot.parameters, &self.resources)
                 .map_err(|e| format!("cannot rebuild the simulation: {e}"))?;
@@ -628,6 +644,22 @@ mod tests {
         assert_eq!(i.set_real(0, 20.0), Status::Error); // fixed after init
         assert_eq!(i.do_step(0.0, 0.5), Status::Ok);
         assert_eq!(i.get_real(x), Ok(5.0));
+    }
+
+    #[test]
+    fn deserialized_state_with_an_invalid_parameter_or_no_simulation_is_refused() {
+        // Regression: a well-formed blob (right magic, size, checksum and GUID) carrying
+        // speed = NaN was accepted and restored, parameters and all.
+        let i = instance();
+        let mut s = Snapshot::start();
+        s.parameters.speed = f64::NAN;
+        let e = i.deserialize(&serial::encode(&s)).err().unwrap();
+        assert!(e.contains("speed") && e.contains("NaN"), "{e}");
+        let mut s = Snapshot::start();
+        s.machine = MachineState::StepComplete;
+        let e = i.deserialize(&serial::encode(&s)).err().unwrap();
+        assert!(e.contains("holds no simulation"), "{e}");
+        assert!(i.deserialize(&serial::encode(&Snapshot::start())).is_ok());
     }
 
     #[test]
