@@ -144,3 +144,12 @@ def test_free_instance_frees_the_fmu_states_never_freed(md, unzipdir, vrs):
     s.freeLibrary()
     # 25 cycles x 4 states x ~95 KiB = ~9.5 MiB if leaked.
     assert growth < 3 * 1024, f"RSS grew by {growth} KiB"
+
+
+def test_start_values_in_display_units_convert_by_the_declared_factors(fmu_path):
+    # fmpy converts (value, displayUnit) start values with the XML's DisplayUnit factor:
+    # 144 km/h is 40 m/s (factor 3.6), so x = 4 m after 0.1 s.
+    r = simulate_fmu(fmu_path, start_values={"speed": (144.0, "km/h"),
+                                             "fade_in_length": (20000.0, "mm")},
+                     stop_time=0.1, output_interval=0.05)
+    assert r["x"][-1] == pytest.approx(4.0, rel=1e-12)
