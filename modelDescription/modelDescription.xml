@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Generated from src/fmi2/variables.rs by fmu-pack (see README: regenerate modelDescription) -->
-<fmiModelDescription fmiVersion="2.0" modelName="RailWagon" guid="{5dd8d515-711a-6022-9b6a-2c823d7d4875}" description="Nonlinear 3-D 48-DOF railway wagon on a track with random vertical rail irregularities (Durali and Jalili)" version="0.1.0" generationTool="railwagon fmu-pack" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RailWagon" guid="{2582a119-4c4d-113c-7dec-5af98d8aa61a}" description="Nonlinear 3-D 48-DOF railway wagon on a track with random vertical rail irregularities (Durali and Jalili)" version="0.1.0" generationTool="railwagon fmu-pack" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RailWagon" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m/s">
@@ -70,8 +70,8 @@
   <DefaultExperiment startTime="0.0" stopTime="5.0" stepSize="0.001"/>
   <ModelVariables>
     <!-- index 1 -->
-    <ScalarVariable name="speed" valueReference="0" description="Wagon speed along the track, m/s (must be &gt; 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="Velocity" min="2.2250738585072014e-308" max="150.0" start="40.0"/>
+    <ScalarVariable name="speed" valueReference="0" description="Wagon speed along the track, m/s (0.1 to 150)" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Velocity" min="0.1" max="150.0" start="40.0"/>
     </ScalarVariable>
     <!-- index 2 -->
     <ScalarVariable name="grade" valueReference="1" description="Line grade: 0 = ideal track, 1..6 = FRA grades of the paper&apos;s Table 2" causality="parameter" variability="fixed" initial="exact">

@@ -303,10 +303,9 @@ fn build() -> Vec<Variable> {
         Variable::parameter(
             "speed",
             Type::Real(Some(&VELOCITY)),
-            "Wagon speed along the track, m/s (must be > 0)",
-            // speed > 0 is strict and XML min is inclusive: the smallest positive normal
-            // double (declaring 0 promised a value the model refuses).
-            Some(f64::MIN_POSITIVE),
+            "Wagon speed along the track, m/s (0.1 to 150)",
+            // The model's own lower bound (declaring 0 promised a value it refuses).
+            Some(simulation::SPEED_MIN),
             Some(simulation::SPEED_MAX),
             P::Real(|p| p.speed, |p, v| p.speed = v),
         ),

@@ -29,8 +29,11 @@ use crate::model::wagon::{
     dof_name, wheelset_dof, RunParameters, Wagon, WheelForce, CAR_BODY_DOF, N_DOF, N_WHEELSETS,
 };
 
-/// Allowed range of `speed`, m/s: open at 0 (the creepages are normalised by V, so
-/// V = 0 is singular), closed at 150 m/s, above the paper's highest case (100 m/s, section 7).
+/// Allowed range of `speed`, m/s: from walking pace (the creepages are normalised by V, so
+/// V -> 0 is singular: below about 1e-7 m/s the static equilibrium is no longer found, FMI
+/// audit) to 150 m/s, above the paper's highest case (100 m/s, section 7).
+pub const SPEED_MIN: f64 = 0.1;
+/// See [`SPEED_MIN`].
 pub const SPEED_MAX: f64 = 150.0;
 /// Highest line grade: the paper's Table 2 lists FRA grades 1..6; 0 is ideal track.
 pub const GRADE_MAX: i32 = 6;
@@ -123,8 +126,8 @@ impl Parameters {
                 allowed,
             })
         };
-        if !(self.speed.is_finite() && self.speed > 0.0 && self.speed <= SPEED_MAX) {
-            return out("speed", self.speed, "0 < speed <= 150 m/s (finite)");
+        if !(self.speed.is_finite() && (SPEED_MIN..=SPEED_MAX).contains(&self.speed)) {
+            return out("speed", self.speed, "0.1 m/s <= speed <= 150 m/s (finite)");
         }
         if !(0..=GRADE_MAX).contains(&self.grade) {
             return out(
@@ -867,8 +870,9 @@ pub(crate) mod tests {
     fn out_of_range_parameters_are_named() {
         // Ranges from the issue: speed > 0, grade 0..=6, rail_irregularity 1..=2, mu in [0, 1].
         type Spoil = fn(&mut Parameters);
-        let cases: [(Spoil, &str); 7] = [
+        let cases: [(Spoil, &str); 8] = [
             (|p| p.speed = 0.0, "speed"),
+            (|p| p.speed = 0.5 * SPEED_MIN, "speed"),
             (|p| p.speed = f64::NAN, "speed"),
             (|p| p.grade = 7, "grade"),
             (|p| p.grade = -1, "grade"),
@@ -887,6 +891,27 @@ pub(crate) mod tests {
             assert!(message.contains(expected), "{message}");
             assert!(message.contains("allowed"), "{message}");
         }
+    }
+
+    #[test]
+    fn the_slowest_speed_runs() {
+        // SPEED_MIN = 0.1 m/s (below ~1e-7 m/s the static equilibrium was not found, FMI
+        // audit): it initializes and steps with finite forces, P near P0 on the ideal track.
+        let p = Parameters {
+            speed: SPEED_MIN,
+            grade: 0,
+            ..Parameters::default()
+        };
+        let mut s = Simulation::new(&p, &resources()).unwrap();
+        assert_eq!(s.do_step(0.05), Ok(StepOutcome::Continue));
+        let o = s.outputs();
+        assert!((o.x - 0.005).abs() < 1e-12);
+        let p0 = 33_084.0;
+        assert!(
+            (o.wheel[0][0].vertical / p0 - 1.0).abs() < 1e-3,
+            "{:?}",
+            o.wheel[0][0]
+        );
     }
 
     #[test]

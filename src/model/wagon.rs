@@ -175,6 +175,18 @@ pub enum WagonError {
         /// Where it is.
         dof: usize,
     },
+    /// The rails under a wheel are not level at t = 0: a wagon running on sloping rails has
+    /// no static equilibrium to start from (its wheels must rise and fall at V dr/dx).
+    UnevenStart {
+        /// Wheelset, 1-based.
+        wheelset: usize,
+        /// "left" or "right".
+        side: &'static str,
+        /// Rail height there, m.
+        height: f64,
+        /// Rail slope there.
+        slope: f64,
+    },
     /// The speed is not positive and finite.
     Speed(f64),
     /// A connection constant is out of range (stiffness > 0, damping >= 0, finite).
@@ -206,6 +218,19 @@ impl fmt::Display for WagonError {
                      acceleration {acceleration:e} left in the {coordinate} of the {body}"
                 )
             }
+            WagonError::UnevenStart {
+                wheelset,
+                side,
+                height,
+                slope,
+            } => write!(
+                f,
+                "the run must start on level rails, but under wheelset {wheelset} {side} the rail \
+                 is {:.3} mm high with slope {slope:.2e} at t = 0: a wagon at speed on sloping \
+                 rails has no static equilibrium to start from. Use fade_in_length > 0 (default \
+                 50 m) or a track file that starts level",
+                height * 1e3
+            ),
             WagonError::Speed(v) => write!(f, "speed {v} m/s must be positive and finite"),
             WagonError::Connection { name, value } => write!(
                 f,
@@ -1090,6 +1115,23 @@ impl Wagon {
     ///
     /// Returns (q, v) and the largest remaining acceleration, m/s^2 or rad/s^2.
     pub fn static_equilibrium(&mut self) -> Result<(Dofs, Dofs, f64), WagonError> {
+        // Steady rolling with all velocities zero needs the rails under the wheels to be level
+        // (slope below 1e-6): on a slope the wheels would have to rise at V dr/dx.
+        for i in 0..N_WHEELSETS {
+            for side in [Side::Left, Side::Right] {
+                let rail = self
+                    .track
+                    .rail(side, self.wheelset_track_position(i, 0.0, 0.0));
+                if rail.slope.abs() > 1e-6 {
+                    return Err(WagonError::UnevenStart {
+                        wheelset: i + 1,
+                        side: if side == Side::Left { "left" } else { "right" },
+                        height: rail.z,
+                        slope: rail.slope,
+                    });
+                }
+            }
+        }
         // Unknowns: q, with each wheelset's beta replaced by its rate.
         let spin = |i: usize| wheelset_dof(i) + PITCH;
         let split = |u: &Dofs| {
@@ -1410,6 +1452,47 @@ mod tests {
                 );
             }
         }
+    }
+
+    #[test]
+    fn a_start_on_sloping_rails_is_a_clear_error() {
+        // Regression (FMI audit): with fade_in_length = 0 the wheels start on grade-1 rails and
+        // the equilibrium failed with "no static equilibrium after 60 Newton iterations". A
+        // wagon at speed on sloping rails has no steady state with zero velocities (its wheels
+        // must rise at V dr/dx): the error now says so and names the wheel.
+        let vehicle = VehicleParameters::default_passenger_wagon();
+        let geometry = ContactGeometry::default();
+        let contact =
+            WheelRailContact::new(&WheelProfile::s1002(), &RailProfile::uic60(), &geometry)
+                .unwrap();
+        let spec = TrackSpec {
+            fade_in_length: 0.0,
+            ..TrackSpec::synthetic(1, RailIrregularity::Dissimilar, 1)
+        };
+        let run = RunParameters {
+            speed: 40.0,
+            friction_coefficient: 0.3,
+            shear_modulus: geometry.young_modulus / (2.0 * (1.0 + geometry.poisson_ratio)),
+            poisson_ratio: geometry.poisson_ratio,
+        };
+        let mut w = Wagon::new(
+            &vehicle,
+            &run,
+            Arc::new(Track::new(&spec).unwrap()),
+            Arc::new(contact),
+            CreepSolver::default(),
+        )
+        .unwrap();
+        let e = w.static_equilibrium().unwrap_err();
+        assert!(
+            matches!(e, WagonError::UnevenStart { wheelset: 1, .. }),
+            "{e}"
+        );
+        let text = e.to_string();
+        assert!(
+            text.contains("wheelset 1") && text.contains("fade_in_length"),
+            "{text}"
+        );
     }
 
     #[test]
