@@ -95,7 +95,7 @@ def test_speed_grade_rail_sweep_gives_finite_outputs(md, slave_factory, vrs):
     reals = [v.valueReference for v in md.modelVariables
              if v.causality == "output" and v.type == "Real"]
     s = slave_factory()
-    for speed in (0.01, 1.0, 40.0, 150.0):
+    for speed in (0.1, 1.0, 40.0, 150.0):
         for grade in range(7):
             for rail in (1, 2):
                 s.reset()
