@@ -178,9 +178,12 @@ fn interface() -> String {
         .collect();
     x.push_str("  <ModelStructure>\n");
     if !outputs.is_empty() {
+        // The FMU has no inputs, so no output depends on any known during stepping: an empty
+        // list is exact (omitted, it would mean "depends on all knowns"). InitialUnknowns keep
+        // the default: at initialization they depend on the parameters.
         x.push_str("    <Outputs>\n");
         for i in &outputs {
-            let _ = writeln!(x, "      <Unknown index=\"{i}\"/>");
+            let _ = writeln!(x, "      <Unknown index=\"{i}\" dependencies=\"\"/>");
         }
         x.push_str("    </Outputs>\n    <InitialUnknowns>\n");
         for i in &outputs {
