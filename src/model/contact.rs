@@ -1234,15 +1234,13 @@ impl WheelRailContact {
         let a_curv = 0.5 / (r * (1.0 + dr * dr).sqrt());
         let b_curv = 0.5 * (kw - self.rail.curvature_at(u));
         let h = hertz_with(&self.hertz, a_curv, b_curv, self.e_star, penetration);
-        let sg = f.sign;
-        let normal = Vector3::new(0.0, -sg * gamma.sin(), gamma.cos());
-        let longitudinal = Vector3::x();
+        let (normal, longitudinal, lateral) = f.contact_frame(gamma);
         ContactPatch {
             penetration,
-            point: Vector3::new(x, sg * (u - f.yw), z - f.z),
+            point: f.track_point(u, z, x),
             normal,
             longitudinal,
-            lateral: normal.cross(&longitudinal),
+            lateral,
             contact_angle: gamma,
             rolling_radius: r,
             semi_axis_a: h.semi_axis_a,
@@ -1343,16 +1341,14 @@ impl WheelRailContact {
         let (r, dr, _) = self.wheel.at(kp.centre);
         let (u, z, x) = f.envelope(self.tape_offset + kp.centre, r, dr);
         let gamma = kp.contact_angle;
-        let sg = f.sign;
-        let normal = Vector3::new(0.0, -sg * gamma.sin(), gamma.cos());
-        let longitudinal = Vector3::x();
+        let (normal, longitudinal, lateral) = f.contact_frame(gamma);
         let ab = kp.half_length * kp.half_width;
         ContactPatch {
             penetration: hertz.penetration,
-            point: Vector3::new(x, sg * (u - f.yw), z - f.z),
+            point: f.track_point(u, z, x),
             normal,
             longitudinal,
-            lateral: normal.cross(&longitudinal),
+            lateral,
             contact_angle: gamma,
             rolling_radius: r,
             semi_axis_a: kp.half_length,
@@ -1842,6 +1838,22 @@ impl Frame {
             cps,
             tps: sps / cps,
         }
+    }
+
+    /// The envelope point (u, z, x) in the track frame relative to the wheelset centre.
+    #[inline]
+    fn track_point(&self, u: f64, z: f64, x: f64) -> Vector3<f64> {
+        Vector3::new(x, self.sign * (u - self.yw), z - self.z)
+    }
+
+    /// The contact frame (normal, longitudinal, lateral) in the track frame for contact angle
+    /// `gamma`: the normal force on the wheel is along (0, -sin gamma, cos gamma) in side
+    /// coordinates; lateral = normal x longitudinal.
+    #[inline]
+    fn contact_frame(&self, gamma: f64) -> (Vector3<f64>, Vector3<f64>, Vector3<f64>) {
+        let normal = Vector3::new(0.0, -self.sign * gamma.sin(), gamma.cos());
+        let longitudinal = Vector3::x();
+        (normal, longitudinal, normal.cross(&longitudinal))
     }
 
     /// Envelope point (u, z, x) of the wheel slice at axle coordinate `eta` with radius `r`
