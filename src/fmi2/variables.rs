@@ -405,6 +405,14 @@ fn build() -> Vec<Variable> {
             Some(f64::from(simulation::CREEP_FASTSIM_TABLE)),
             P::Integer(|p| p.creep_model, |p, v| p.creep_model = v),
         ),
+        Variable::parameter(
+            "normal_contact",
+            Type::Integer,
+            "Normal contact model: 1 = Hertz at the deepest point (eq. 6), 2 = semi-Hertzian patch from the real gap (conformal or worn profiles, about 5x slower)",
+            Some(f64::from(simulation::NORMAL_HERTZ)),
+            Some(f64::from(simulation::NORMAL_SEMI_HERTZIAN)),
+            P::Integer(|p| p.normal_contact, |p, v| p.normal_contact = v),
+        ),
     ];
     // ---- outputs -------------------------------------------------------------------
     let real = |name: String,

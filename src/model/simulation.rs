@@ -17,7 +17,7 @@ use std::sync::Arc;
 
 use crate::model::assess::{AssessInput, Assessment, AssessmentSettings, WheelInput};
 use crate::model::bodies::{ROLL, X, Y, YAW, Z};
-use crate::model::contact::{ContactGeometry, WheelRailContact};
+use crate::model::contact::{ContactGeometry, NormalModel, WheelRailContact};
 use crate::model::creep::{CreepModel, CreepSolver};
 use crate::model::newmark::{Newmark, NewmarkError, NewmarkSettings};
 use crate::model::profile::{RailProfile, Side, WheelProfile};
@@ -59,6 +59,10 @@ pub const CREEP_FASTSIM: i32 = 1;
 pub const CREEP_POLACH: i32 = 2;
 /// `creep_model` value of the tabulated FASTSIM.
 pub const CREEP_FASTSIM_TABLE: i32 = 3;
+/// `normal_contact` value of Hertz at the deepest point (the paper's eq. 6).
+pub const NORMAL_HERTZ: i32 = 1;
+/// `normal_contact` value of the semi-Hertzian patch (Kik-Piotrowski calibrated on Hertz).
+pub const NORMAL_SEMI_HERTZIAN: i32 = 2;
 /// Longest admitted fade-in of the irregularity, m.
 pub const FADE_IN_MAX: f64 = 1000.0;
 
@@ -93,6 +97,9 @@ pub struct Parameters {
     pub rail_profile: String,
     /// Tangential contact model: 1 FASTSIM (default), 2 Polach, 3 tabulated FASTSIM.
     pub creep_model: i32,
+    /// Normal contact model: 1 Hertz at the deepest point (eq. 6, default), 2 semi-Hertzian
+    /// patch from the real gap (conformal and worn profiles; ~5x slower, docs/contact.md).
+    pub normal_contact: i32,
 }
 
 impl Default for Parameters {
@@ -111,6 +118,7 @@ impl Default for Parameters {
             wheel_profile: "profiles/s1002.txt".to_string(),
             rail_profile: "profiles/uic60.txt".to_string(),
             creep_model: CREEP_FASTSIM,
+            normal_contact: NORMAL_HERTZ,
         }
     }
 }
@@ -170,6 +178,13 @@ impl Parameters {
                 "fade_in_length",
                 self.fade_in_length,
                 "0 <= fade_in_length <= 1000 m",
+            );
+        }
+        if !(NORMAL_HERTZ..=NORMAL_SEMI_HERTZIAN).contains(&self.normal_contact) {
+            return out(
+                "normal_contact",
+                f64::from(self.normal_contact),
+                "1 (Hertz, eq. 6) or 2 (semi-Hertzian)",
             );
         }
         if !(CREEP_FASTSIM..=CREEP_FASTSIM_TABLE).contains(&self.creep_model) {
@@ -428,7 +443,12 @@ impl Simulation {
             ..ContactGeometry::default()
         };
         let contact = WheelRailContact::new(&wheel, &rail, &geometry)
-            .map_err(|e| setup("wheel_profile / rail_profile")(&e))?;
+            .map_err(|e| setup("wheel_profile / rail_profile")(&e))?
+            .with_normal_model(if parameters.normal_contact == NORMAL_SEMI_HERTZIAN {
+                NormalModel::SemiHertzian
+            } else {
+                NormalModel::Hertz
+            });
         let spec = TrackSpec {
             grade: parameters.grade as u8,
             irregularity: if parameters.rail_irregularity == RAIL_IRREGULARITY_SIMILAR {
@@ -870,7 +890,8 @@ pub(crate) mod tests {
     fn out_of_range_parameters_are_named() {
         // Ranges from the issue: speed > 0, grade 0..=6, rail_irregularity 1..=2, mu in [0, 1].
         type Spoil = fn(&mut Parameters);
-        let cases: [(Spoil, &str); 8] = [
+        let cases: [(Spoil, &str); 9] = [
+            (|p| p.normal_contact = 3, "normal_contact"),
             (|p| p.speed = 0.0, "speed"),
             (|p| p.speed = 0.5 * SPEED_MIN, "speed"),
             (|p| p.speed = f64::NAN, "speed"),
@@ -890,6 +911,33 @@ pub(crate) mod tests {
             let message = p.validate().unwrap_err().to_string();
             assert!(message.contains(expected), "{message}");
             assert!(message.contains("allowed"), "{message}");
+        }
+    }
+
+    #[test]
+    fn semi_hertzian_normal_contact_carries_the_wagon() {
+        // normal_contact = 2: the static equilibrium puts P0 on every wheel (the weight is the
+        // weight, whatever the contact law), and the run on grade 1 steps with finite outputs
+        // and static-like loads (dP/P0 < 0.5 on 0.2 s of 40 m/s inside the fade-in).
+        let p = Parameters {
+            normal_contact: NORMAL_SEMI_HERTZIAN,
+            ..Parameters::default()
+        };
+        let mut s = Simulation::new(&p, &resources()).unwrap();
+        let p0 = 33_084.0;
+        for wheelset in &s.outputs().wheel {
+            for wheel in wheelset {
+                assert!((wheel.vertical / p0 - 1.0).abs() < 1e-3, "{wheel:?}");
+            }
+        }
+        assert_eq!(s.do_step(0.2), Ok(StepOutcome::Continue));
+        for wheelset in &s.outputs().wheel {
+            for wheel in wheelset {
+                assert!(
+                    wheel.normal.is_finite() && wheel.unloading < 0.5,
+                    "{wheel:?}"
+                );
+            }
         }
     }
 

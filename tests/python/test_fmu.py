@@ -59,6 +59,18 @@ def test_simulate_fixed_step(fmu_path):
     np.testing.assert_allclose(r["x"], 40.0 * r["time"], rtol=1e-12, atol=1e-9)
 
 
+def test_semi_hertzian_normal_contact_through_fmpy(fmu_path):
+    # normal_contact = 2 (docs/contact.md): the static equilibrium carries P0 = 33.08 kN on
+    # every wheel (26,980 kg x g / 8) and a short run stays finite with static-like loads.
+    r = simulate_fmu(fmu_path, start_values={"normal_contact": 2}, stop_time=0.05,
+                     output_interval=1e-2,
+                     output=["wheelset[1].left.P", "wheelset[4].right.P", "max.unloading"])
+    for name in ("wheelset[1].left.P", "wheelset[4].right.P"):
+        assert r[name][0] == pytest.approx(33084.0, rel=1e-3)
+        assert np.all(np.isfinite(r[name]))
+    assert r["max.unloading"][-1] < 0.5
+
+
 def test_simulate_variable_step(md, unzipdir, vrs):
     # canHandleVariableCommunicationStepSize: arbitrary step sizes; x = V t at 25 m/s.
     s = make_slave(md, unzipdir)
