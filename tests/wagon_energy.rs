@@ -21,9 +21,7 @@ use railwagon::model::newmark::{Newmark, NewmarkSettings};
 use railwagon::model::profile::{RailProfile, WheelProfile};
 use railwagon::model::track::{RailIrregularity, Track, TrackSpec};
 use railwagon::model::vehicle::VehicleParameters;
-use railwagon::model::wagon::{
-    bolster_dof, frame_dof, Connections, RunParameters, Wagon, CAR_BODY_DOF, N_DOF,
-};
+use railwagon::model::wagon::{bolster_dof, frame_dof, RunParameters, Wagon, CAR_BODY_DOF, N_DOF};
 
 /// Vertical coordinate index within a six-coordinate body.
 const Z: usize = 2;
@@ -42,21 +40,14 @@ fn undamped_wagon(friction_coefficient: f64) -> Wagon {
         shear_modulus: geometry.young_modulus / (2.0 * (1.0 + geometry.poisson_ratio)),
         poisson_ratio: geometry.poisson_ratio,
     };
-    let mut w = Wagon::new(
+    Wagon::new(
         &vehicle,
         &run,
         Arc::new(track),
         Arc::new(contact),
         CreepSolver::default(),
     )
-    .expect("wagon");
-    w.set_connections(Connections {
-        centre_plate_damping: 0.0,
-        draft_gear_damping: 0.0,
-        ..Connections::default()
-    })
-    .expect("connections");
-    w
+    .expect("wagon")
 }
 
 /// Runs `seconds` from the disturbed equilibrium at step `h` and returns the largest energy

@@ -121,6 +121,48 @@ pub struct VehicleParameters {
     /// Damping constant C of the wheel-rail normal force, paper eq. 6
     /// (N = K_h delta^1.5 + C delta' |delta|), N s/m^2.
     pub contact_damping: f64,
+    /// Centre plate pivot and draft gear.
+    pub connections: Connections,
+}
+
+/// Penalty stiffness of the centre plate pivot, N/m: stiff enough that the pivot moves by
+/// 0.1 mm under the 100 kN it carries, soft enough for the 1e-4 s step (a 630 kg bolster on it
+/// rings at ~200 Hz, well resolved by 50 steps a period).
+pub const CENTRE_PLATE_STIFFNESS: f64 = 1.0e9;
+/// Damping of the centre plate pivot, N s/m (damping ratio ~0.1 on the bolster's pivot mode).
+pub const CENTRE_PLATE_DAMPING: f64 = 1.5e5;
+/// Longitudinal stiffness of the draft gear that ties the car body to the rest of the train
+/// running at V, N/m. The paper's wagon runs at constant speed; this holds it there.
+pub const DRAFT_GEAR_STIFFNESS: f64 = 2.0e6;
+/// Damping of that draft gear, N s/m (car body longitudinal mode ~1.6 Hz, damping ratio ~0.5).
+pub const DRAFT_GEAR_DAMPING: f64 = 2.0e5;
+
+/// The stiff connections of the wagon that are not suspension elements: the centre plate pivot
+/// (penalty form of the paper's kinematic constraint) and the draft gear that holds the car
+/// body at the train's speed. Vehicle-file keys `centre_plate.stiffness`,
+/// `centre_plate.damping`, `draft_gear.stiffness`, `draft_gear.damping`; defaults: the
+/// constants above. An undamped configuration (energy check) sets both dampings to zero.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Connections {
+    /// Centre plate pivot stiffness, N/m (also sets the rocking stiffness k R^2 / 4).
+    pub centre_plate_stiffness: f64,
+    /// Centre plate pivot damping, N s/m (>= 0).
+    pub centre_plate_damping: f64,
+    /// Draft gear longitudinal stiffness, N/m.
+    pub draft_gear_stiffness: f64,
+    /// Draft gear damping, N s/m (>= 0).
+    pub draft_gear_damping: f64,
+}
+
+impl Default for Connections {
+    fn default() -> Self {
+        Connections {
+            centre_plate_stiffness: CENTRE_PLATE_STIFFNESS,
+            centre_plate_damping: CENTRE_PLATE_DAMPING,
+            draft_gear_stiffness: DRAFT_GEAR_STIFFNESS,
+            draft_gear_damping: DRAFT_GEAR_DAMPING,
+        }
+    }
 }
 
 /// What a value must satisfy.
@@ -234,6 +276,10 @@ const INTERFACE_FIELDS: &[Field] = fields! {
     "yaw_damper.knee_velocity", Positive => yaw_damper.knee_velocity;
     "yaw_damper.damping_beyond_knee", NonNegative => yaw_damper.damping_beyond_knee;
     "contact.damping", NonNegative => contact_damping;
+    "centre_plate.stiffness", Positive => connections.centre_plate_stiffness;
+    "centre_plate.damping", NonNegative => connections.centre_plate_damping;
+    "draft_gear.stiffness", Positive => connections.draft_gear_stiffness;
+    "draft_gear.damping", NonNegative => connections.draft_gear_damping;
 };
 
 /// Every field table, in file order.
@@ -250,7 +296,7 @@ const FIELD_GROUPS: &[&[Field]] = &[
 ];
 
 /// Number of keys in a vehicle file.
-const KEY_COUNT: usize = 16 + 14 + 6 * 9 + 11;
+const KEY_COUNT: usize = 16 + 14 + 6 * 9 + 15;
 
 fn all_fields() -> impl Iterator<Item = &'static Field> {
     FIELD_GROUPS.iter().flat_map(|group| group.iter())
@@ -665,6 +711,7 @@ impl VehicleParameters {
                 damping_beyond_knee: 25e3,
             },
             contact_damping: 3.0e9,
+            connections: Connections::default(),
         }
     }
 
@@ -827,6 +874,12 @@ impl VehicleParameters {
                 damping_beyond_knee: 0.0,
             },
             contact_damping: 0.0,
+            connections: Connections {
+                centre_plate_stiffness: 0.0,
+                centre_plate_damping: 0.0,
+                draft_gear_stiffness: 0.0,
+                draft_gear_damping: 0.0,
+            },
         }
     }
 

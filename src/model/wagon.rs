@@ -68,6 +68,10 @@ use crate::model::newmark::{
 use crate::model::profile::Side;
 use crate::model::suspension::SuspensionUnit;
 use crate::model::track::Track;
+pub use crate::model::vehicle::{
+    Connections, CENTRE_PLATE_DAMPING, CENTRE_PLATE_STIFFNESS, DRAFT_GEAR_DAMPING,
+    DRAFT_GEAR_STIFFNESS,
+};
 use crate::model::vehicle::{VehicleParameters, GRAVITY};
 
 /// Degrees of freedom of the wagon (Table 1).
@@ -345,45 +349,6 @@ pub struct WheelForce {
 /// Contact forces of all wheels: `[wheelset][side]`, side 0 left, 1 right.
 pub type WheelForces = [[WheelForce; 2]; N_WHEELSETS];
 
-/// Penalty stiffness of the centre plate pivot, N/m: stiff enough that the pivot moves by
-/// 0.1 mm under the 100 kN it carries, soft enough for the 1e-4 s step (a 630 kg bolster on it
-/// rings at ~200 Hz, well resolved by 50 steps a period).
-pub const CENTRE_PLATE_STIFFNESS: f64 = 1.0e9;
-/// Damping of the centre plate pivot, N s/m (damping ratio ~0.1 on the bolster's pivot mode).
-pub const CENTRE_PLATE_DAMPING: f64 = 1.5e5;
-/// Longitudinal stiffness of the draft gear that ties the car body to the rest of the train
-/// running at V, N/m. The paper's wagon runs at constant speed; this holds it there.
-pub const DRAFT_GEAR_STIFFNESS: f64 = 2.0e6;
-/// Damping of that draft gear, N s/m (car body longitudinal mode ~1.6 Hz, damping ratio ~0.5).
-pub const DRAFT_GEAR_DAMPING: f64 = 2.0e5;
-
-/// The stiff connections of the wagon that are not suspension elements of the vehicle file:
-/// the centre plate pivot (penalty form of the paper's kinematic constraint) and the draft
-/// gear that holds the car body at the train's speed. Defaults: the constants above. An
-/// undamped configuration (energy check) sets both dampings to zero.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Connections {
-    /// Centre plate pivot stiffness, N/m (also sets the rocking stiffness k R^2 / 4).
-    pub centre_plate_stiffness: f64,
-    /// Centre plate pivot damping, N s/m (>= 0).
-    pub centre_plate_damping: f64,
-    /// Draft gear longitudinal stiffness, N/m.
-    pub draft_gear_stiffness: f64,
-    /// Draft gear damping, N s/m (>= 0).
-    pub draft_gear_damping: f64,
-}
-
-impl Default for Connections {
-    fn default() -> Self {
-        Connections {
-            centre_plate_stiffness: CENTRE_PLATE_STIFFNESS,
-            centre_plate_damping: CENTRE_PLATE_DAMPING,
-            draft_gear_stiffness: DRAFT_GEAR_STIFFNESS,
-            draft_gear_damping: DRAFT_GEAR_DAMPING,
-        }
-    }
-}
-
 /// Potential energy of the wagon by kind, J (see [`Wagon::potential_energy`]).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct PotentialEnergy {
@@ -644,7 +609,7 @@ impl Wagon {
             yaw_damper(1, byd),
             yaw_damper(1, -byd),
         ];
-        let connections = Connections::default();
+        let connections = vehicle.connections;
         let centre_plate_static =
             vehicle.car_body.mass * GRAVITY / 2.0 / connections.centre_plate_stiffness;
 
