@@ -1,8 +1,10 @@
 //! Benchmark of the whole model (issue 5 item 7): real-time factor and microseconds per
 //! internal step for grade 4, dissimilar rails, 40 m/s, FASTSIM, at the paper's 1e-4 s step,
 //! and the cost of the parts of one residual evaluation. Prints figures; asserts nothing.
+//! Runs twice: on the rigid rail (the default) and with the lateral rail flexibility on
+//! (`rail_lateral_stiffness`, default here 3e7 N/m, docs/wagon.md).
 //!
-//! `cargo run --release --example wagon_bench [seconds] [creep_model]`
+//! `cargo run --release --example wagon_bench [seconds] [creep_model] [rail_lateral_stiffness]`
 
 use std::path::PathBuf;
 use std::time::Instant;
@@ -25,12 +27,20 @@ fn main() {
     let args: Vec<String> = std::env::args().collect();
     let seconds: f64 = args.get(1).and_then(|s| s.parse().ok()).unwrap_or(2.0);
     let creep_model: i32 = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(1);
+    let flexible: f64 = args.get(3).and_then(|s| s.parse().ok()).unwrap_or(3.0e7);
+    for rail_lateral_stiffness in [0.0, flexible] {
+        bench(seconds, creep_model, rail_lateral_stiffness);
+    }
+}
+
+fn bench(seconds: f64, creep_model: i32, rail_lateral_stiffness: f64) {
     let resources = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("resources");
     let parameters = Parameters {
         speed: 40.0,
         grade: 4,
         rail_irregularity: 2,
         creep_model,
+        rail_lateral_stiffness,
         ..Parameters::default()
     };
     let t0 = Instant::now();
@@ -56,7 +66,11 @@ fn main() {
     let step_allocations = counting_alloc::allocations() - allocations0;
     let simulated = sim.time();
     let stats = *sim.stepper().statistics();
-    println!("RailWagon wagon benchmark: grade 4, dissimilar, 40 m/s, creep_model {creep_model}, h = 1e-4 s");
+    println!(
+        "RailWagon wagon benchmark: grade 4, dissimilar, 40 m/s, creep_model {creep_model}, h = 1e-4 s, \
+         rail_lateral_stiffness {rail_lateral_stiffness:.1e} N/m{}",
+        if rail_lateral_stiffness == 0.0 { " (rigid rail)" } else { "" }
+    );
     println!(
         "  set-up (files, tables, equilibrium)  {:8.1} ms",
         setup * 1e3
@@ -76,6 +90,7 @@ fn main() {
     if let Some(o) = outcome {
         println!("  stopped early: {o}");
     }
+
     let _ = steps;
 
     // The parts of one residual evaluation, at the state reached.
@@ -85,11 +100,14 @@ fn main() {
     let a = *sim.stepper().a();
     let n = 20_000;
     let mut r = Dofs::zeros();
+    let solves0 = wagon.rail_solve_evaluations();
     let t0 = Instant::now();
     for _ in 0..n {
         wagon.residual(simulated, &q, &v, &a, &mut r);
     }
     let residual = t0.elapsed().as_secs_f64() / n as f64 * 1e6;
+    // Every residual evaluation solves the rail deflection at each of the 8 wheels.
+    let per_wheel = (wagon.rail_solve_evaluations() - solves0) as f64 / (8.0 * n as f64);
     let contact = wagon.contact().clone();
     let mut patches = railwagon::model::contact::Patches::default();
     let t0 = Instant::now();
@@ -162,9 +180,15 @@ fn main() {
         "    creep forces, per patch             {creep_us:8.2} us  (x 8 = {:.1} us)",
         creep_us * 8.0
     );
+    if rail_lateral_stiffness > 0.0 {
+        println!(
+            "    rail deflection solves: {per_wheel:.2} contact evaluations per wheel (rigid: 1)"
+        );
+    }
+    let evaluations = per_wheel.max(1.0);
     println!(
         "    suspension, bodies, assembly (rest) {:8.2} us",
-        (residual - 8.0 * (search + creep_us)).max(0.0)
+        (residual - 8.0 * evaluations * (search + creep_us)).max(0.0)
     );
     println!(
         "  linear solve of one correction        {solve_us:8.2} us  (LU factorisation {factor_us:.1} us, \

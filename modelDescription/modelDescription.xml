@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Generated from src/fmi2/variables.rs by fmu-pack (see README: regenerate modelDescription) -->
-<fmiModelDescription fmiVersion="2.0" modelName="RailWagon" guid="{2582a119-4c4d-113c-7dec-5af98d8aa61a}" description="Nonlinear 3-D 48-DOF railway wagon on a track with random vertical rail irregularities (Durali and Jalili)" version="0.1.0" generationTool="railwagon fmu-pack" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RailWagon" guid="{fba25479-9f32-e6a5-f81f-d2379b90efc8}" description="Nonlinear 3-D 48-DOF railway wagon on a track with random vertical rail irregularities (Durali and Jalili)" version="0.1.0" generationTool="railwagon fmu-pack" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RailWagon" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m/s">
@@ -18,6 +18,10 @@
       <BaseUnit m="1"/>
       <DisplayUnit name="mm" factor="1000.0" offset="0.0"/>
       <DisplayUnit name="km" factor="0.001" offset="0.0"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+      <DisplayUnit name="MN/m" factor="1e-6" offset="0.0"/>
     </Unit>
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>
@@ -45,6 +49,9 @@
     </SimpleType>
     <SimpleType name="Length">
       <Real quantity="Length" unit="m"/>
+    </SimpleType>
+    <SimpleType name="TranslationalSpringConstant">
+      <Real quantity="TranslationalSpringConstant" unit="N/m" displayUnit="MN/m"/>
     </SimpleType>
     <SimpleType name="Force">
       <Real quantity="Force" unit="N" displayUnit="kN"/>
@@ -122,317 +129,352 @@
       <Integer min="1" max="3" start="1"/>
     </ScalarVariable>
     <!-- index 14 -->
-    <ScalarVariable name="x" valueReference="13" description="Distance travelled along the track, m (x = speed * time)" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Length"/>
+    <ScalarVariable name="rail_lateral_stiffness" valueReference="13" description="Lateral stiffness of the rail head under each wheel, N/m, a massless spring in series with the contact: 0 = rigid rail (the paper&apos;s, default), else 1e6..1e10 (ballasted track about 3e7)" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="TranslationalSpringConstant" min="0.0" max="10000000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 15 -->
-    <ScalarVariable name="track.left.z" valueReference="14" description="Irregularity of the left rail under the leading wheelset, m (up positive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="x" valueReference="14" description="Distance travelled along the track, m (x = speed * time)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Length"/>
     </ScalarVariable>
     <!-- index 16 -->
-    <ScalarVariable name="track.right.z" valueReference="15" description="Irregularity of the right rail under the leading wheelset, m (up positive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="track.left.z" valueReference="15" description="Irregularity of the left rail under the leading wheelset, m (up positive)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Length"/>
     </ScalarVariable>
     <!-- index 17 -->
-    <ScalarVariable name="wheelset[1].left.N" valueReference="16" description="Wheelset 1, left wheel: total normal force over all contact patches, N" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Force"/>
+    <ScalarVariable name="track.right.z" valueReference="16" description="Irregularity of the right rail under the leading wheelset, m (up positive)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Length"/>
     </ScalarVariable>
     <!-- index 18 -->
-    <ScalarVariable name="wheelset[1].left.P" valueReference="17" description="Wheelset 1, left wheel: vertical wheel-rail force P, N (upwards on the wheel)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[1].left.N" valueReference="17" description="Wheelset 1, left wheel: total normal force over all contact patches, N" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force"/>
     </ScalarVariable>
     <!-- index 19 -->
-    <ScalarVariable name="wheelset[1].left.Q" valueReference="18" description="Wheelset 1, left wheel: lateral wheel-rail force Q, N, positive pushing the rail outwards" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[1].left.P" valueReference="18" description="Wheelset 1, left wheel: vertical wheel-rail force P, N (upwards on the wheel)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force"/>
     </ScalarVariable>
     <!-- index 20 -->
-    <ScalarVariable name="wheelset[1].left.QP" valueReference="19" description="Wheelset 1, left wheel: derailment coefficient Q/P (0 while off the rail)" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Ratio"/>
+    <ScalarVariable name="wheelset[1].left.Q" valueReference="19" description="Wheelset 1, left wheel: lateral wheel-rail force Q, N, positive pushing the rail outwards" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force"/>
     </ScalarVariable>
     <!-- index 21 -->
-    <ScalarVariable name="wheelset[1].left.unloading" valueReference="20" description="Wheelset 1, left wheel: unloading dP/P0 = (P0 - P)/P0, positive when the wheel unloads" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[1].left.QP" valueReference="20" description="Wheelset 1, left wheel: derailment coefficient Q/P (0 while off the rail)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio"/>
     </ScalarVariable>
     <!-- index 22 -->
-    <ScalarVariable name="wheelset[1].right.N" valueReference="21" description="Wheelset 1, right wheel: total normal force over all contact patches, N" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Force"/>
+    <ScalarVariable name="wheelset[1].left.unloading" valueReference="21" description="Wheelset 1, left wheel: unloading dP/P0 = (P0 - P)/P0, positive when the wheel unloads" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Ratio"/>
     </ScalarVariable>
     <!-- index 23 -->
-    <ScalarVariable name="wheelset[1].right.P" valueReference="22" description="Wheelset 1, right wheel: vertical wheel-rail force P, N (upwards on the wheel)" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Force"/>
+    <ScalarVariable name="wheelset[1].left.rail_y" valueReference="22" description="Wheelset 1, left wheel: lateral deflection of the rail head under it, m, positive outwards (0 with rail_lateral_stiffness = 0)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Length"/>
     </ScalarVariable>
     <!-- index 24 -->
-    <ScalarVariable name="wheelset[1].right.Q" valueReference="23" description="Wheelset 1, right wheel: lateral wheel-rail force Q, N, positive pushing the rail outwards" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[1].right.N" valueReference="23" description="Wheelset 1, right wheel: total normal force over all contact patches, N" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force"/>
     </ScalarVariable>
     <!-- index 25 -->
-    <ScalarVariable name="wheelset[1].right.QP" valueReference="24" description="Wheelset 1, right wheel: derailment coefficient Q/P (0 while off the rail)" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Ratio"/>
+    <ScalarVariable name="wheelset[1].right.P" valueReference="24" description="Wheelset 1, right wheel: vertical wheel-rail force P, N (upwards on the wheel)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force"/>
     </ScalarVariable>
     <!-- index 26 -->
-    <ScalarVariable name="wheelset[1].right.unloading" valueReference="25" description="Wheelset 1, right wheel: unloading dP/P0 = (P0 - P)/P0, positive when the wheel unloads" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Ratio"/>
+    <ScalarVariable name="wheelset[1].right.Q" valueReference="25" description="Wheelset 1, right wheel: lateral wheel-rail force Q, N, positive pushing the rail outwards" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force"/>
     </ScalarVariable>
     <!-- index 27 -->
-    <ScalarVariable name="wheelset[1].y" valueReference="26" description="Wheelset 1: lateral displacement from the track centre line, m (left positive)" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Length"/>
+    <ScalarVariable name="wheelset[1].right.QP" valueReference="26" description="Wheelset 1, right wheel: derailment coefficient Q/P (0 while off the rail)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Ratio"/>
     </ScalarVariable>
     <!-- index 28 -->
-    <ScalarVariable name="wheelset[1].yaw" valueReference="27" description="Wheelset 1: yaw angle, rad (front to the left positive)" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Angle"/>
+    <ScalarVariable name="wheelset[1].right.unloading" valueReference="27" description="Wheelset 1, right wheel: unloading dP/P0 = (P0 - P)/P0, positive when the wheel unloads" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Ratio"/>
     </ScalarVariable>
     <!-- index 29 -->
-    <ScalarVariable name="wheelset[1].sumQP" valueReference="28" description="Wheelset 1: axle sum |Q/P| of its two wheels (Weinstock&apos;s quantity, eq. 3)" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Ratio"/>
+    <ScalarVariable name="wheelset[1].right.rail_y" valueReference="28" description="Wheelset 1, right wheel: lateral deflection of the rail head under it, m, positive outwards (0 with rail_lateral_stiffness = 0)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Length"/>
     </ScalarVariable>
     <!-- index 30 -->
-    <ScalarVariable name="wheelset[2].left.N" valueReference="29" description="Wheelset 2, left wheel: total normal force over all contact patches, N" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Force"/>
+    <ScalarVariable name="wheelset[1].y" valueReference="29" description="Wheelset 1: lateral displacement from the track centre line, m (left positive)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Length"/>
     </ScalarVariable>
     <!-- index 31 -->
-    <ScalarVariable name="wheelset[2].left.P" valueReference="30" description="Wheelset 2, left wheel: vertical wheel-rail force P, N (upwards on the wheel)" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Force"/>
+    <ScalarVariable name="wheelset[1].yaw" valueReference="30" description="Wheelset 1: yaw angle, rad (front to the left positive)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Angle"/>
     </ScalarVariable>
     <!-- index 32 -->
-    <ScalarVariable name="wheelset[2].left.Q" valueReference="31" description="Wheelset 2, left wheel: lateral wheel-rail force Q, N, positive pushing the rail outwards" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Force"/>
+    <ScalarVariable name="wheelset[1].sumQP" valueReference="31" description="Wheelset 1: axle sum |Q/P| of its two wheels (Weinstock&apos;s quantity, eq. 3)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Ratio"/>
     </ScalarVariable>
     <!-- index 33 -->
-    <ScalarVariable name="wheelset[2].left.QP" valueReference="32" description="Wheelset 2, left wheel: derailment coefficient Q/P (0 while off the rail)" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Ratio"/>
+    <ScalarVariable name="wheelset[2].left.N" valueReference="32" description="Wheelset 2, left wheel: total normal force over all contact patches, N" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force"/>
     </ScalarVariable>
     <!-- index 34 -->
-    <ScalarVariable name="wheelset[2].left.unloading" valueReference="33" description="Wheelset 2, left wheel: unloading dP/P0 = (P0 - P)/P0, positive when the wheel unloads" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Ratio"/>
+    <ScalarVariable name="wheelset[2].left.P" valueReference="33" description="Wheelset 2, left wheel: vertical wheel-rail force P, N (upwards on the wheel)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force"/>
     </ScalarVariable>
     <!-- index 35 -->
-    <ScalarVariable name="wheelset[2].right.N" valueReference="34" description="Wheelset 2, right wheel: total normal force over all contact patches, N" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[2].left.Q" valueReference="34" description="Wheelset 2, left wheel: lateral wheel-rail force Q, N, positive pushing the rail outwards" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force"/>
     </ScalarVariable>
     <!-- index 36 -->
-    <ScalarVariable name="wheelset[2].right.P" valueReference="35" description="Wheelset 2, right wheel: vertical wheel-rail force P, N (upwards on the wheel)" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Force"/>
+    <ScalarVariable name="wheelset[2].left.QP" valueReference="35" description="Wheelset 2, left wheel: derailment coefficient Q/P (0 while off the rail)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Ratio"/>
     </ScalarVariable>
     <!-- index 37 -->
-    <ScalarVariable name="wheelset[2].right.Q" valueReference="36" description="Wheelset 2, right wheel: lateral wheel-rail force Q, N, positive pushing the rail outwards" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Force"/>
+    <ScalarVariable name="wheelset[2].left.unloading" valueReference="36" description="Wheelset 2, left wheel: unloading dP/P0 = (P0 - P)/P0, positive when the wheel unloads" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Ratio"/>
     </ScalarVariable>
     <!-- index 38 -->
-    <ScalarVariable name="wheelset[2].right.QP" valueReference="37" description="Wheelset 2, right wheel: derailment coefficient Q/P (0 while off the rail)" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Ratio"/>
-    </ScalarVariable>
-    <!-- index 39 -->
-    <ScalarVariable name="wheelset[2].right.unloading" valueReference="38" description="Wheelset 2, right wheel: unloading dP/P0 = (P0 - P)/P0, positive when the wheel unloads" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Ratio"/>
-    </ScalarVariable>
-    <!-- index 40 -->
-    <ScalarVariable name="wheelset[2].y" valueReference="39" description="Wheelset 2: lateral displacement from the track centre line, m (left positive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[2].left.rail_y" valueReference="37" description="Wheelset 2, left wheel: lateral deflection of the rail head under it, m, positive outwards (0 with rail_lateral_stiffness = 0)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Length"/>
     </ScalarVariable>
+    <!-- index 39 -->
+    <ScalarVariable name="wheelset[2].right.N" valueReference="38" description="Wheelset 2, right wheel: total normal force over all contact patches, N" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- index 40 -->
+    <ScalarVariable name="wheelset[2].right.P" valueReference="39" description="Wheelset 2, right wheel: vertical wheel-rail force P, N (upwards on the wheel)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="wheelset[2].yaw" valueReference="40" description="Wheelset 2: yaw angle, rad (front to the left positive)" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Angle"/>
+    <ScalarVariable name="wheelset[2].right.Q" valueReference="40" description="Wheelset 2, right wheel: lateral wheel-rail force Q, N, positive pushing the rail outwards" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force"/>
     </ScalarVariable>
     <!-- index 42 -->
-    <ScalarVariable name="wheelset[2].sumQP" valueReference="41" description="Wheelset 2: axle sum |Q/P| of its two wheels (Weinstock&apos;s quantity, eq. 3)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[2].right.QP" valueReference="41" description="Wheelset 2, right wheel: derailment coefficient Q/P (0 while off the rail)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio"/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="wheelset[3].left.N" valueReference="42" description="Wheelset 3, left wheel: total normal force over all contact patches, N" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Force"/>
-    </ScalarVariable>
-    <!-- index 44 -->
-    <ScalarVariable name="wheelset[3].left.P" valueReference="43" description="Wheelset 3, left wheel: vertical wheel-rail force P, N (upwards on the wheel)" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Force"/>
-    </ScalarVariable>
-    <!-- index 45 -->
-    <ScalarVariable name="wheelset[3].left.Q" valueReference="44" description="Wheelset 3, left wheel: lateral wheel-rail force Q, N, positive pushing the rail outwards" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Force"/>
-    </ScalarVariable>
-    <!-- index 46 -->
-    <ScalarVariable name="wheelset[3].left.QP" valueReference="45" description="Wheelset 3, left wheel: derailment coefficient Q/P (0 while off the rail)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[2].right.unloading" valueReference="42" description="Wheelset 2, right wheel: unloading dP/P0 = (P0 - P)/P0, positive when the wheel unloads" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio"/>
     </ScalarVariable>
+    <!-- index 44 -->
+    <ScalarVariable name="wheelset[2].right.rail_y" valueReference="43" description="Wheelset 2, right wheel: lateral deflection of the rail head under it, m, positive outwards (0 with rail_lateral_stiffness = 0)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Length"/>
+    </ScalarVariable>
+    <!-- index 45 -->
+    <ScalarVariable name="wheelset[2].y" valueReference="44" description="Wheelset 2: lateral displacement from the track centre line, m (left positive)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Length"/>
+    </ScalarVariable>
+    <!-- index 46 -->
+    <ScalarVariable name="wheelset[2].yaw" valueReference="45" description="Wheelset 2: yaw angle, rad (front to the left positive)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Angle"/>
+    </ScalarVariable>
     <!-- index 47 -->
-    <ScalarVariable name="wheelset[3].left.unloading" valueReference="46" description="Wheelset 3, left wheel: unloading dP/P0 = (P0 - P)/P0, positive when the wheel unloads" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[2].sumQP" valueReference="46" description="Wheelset 2: axle sum |Q/P| of its two wheels (Weinstock&apos;s quantity, eq. 3)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio"/>
     </ScalarVariable>
     <!-- index 48 -->
-    <ScalarVariable name="wheelset[3].right.N" valueReference="47" description="Wheelset 3, right wheel: total normal force over all contact patches, N" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[3].left.N" valueReference="47" description="Wheelset 3, left wheel: total normal force over all contact patches, N" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force"/>
     </ScalarVariable>
     <!-- index 49 -->
-    <ScalarVariable name="wheelset[3].right.P" valueReference="48" description="Wheelset 3, right wheel: vertical wheel-rail force P, N (upwards on the wheel)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[3].left.P" valueReference="48" description="Wheelset 3, left wheel: vertical wheel-rail force P, N (upwards on the wheel)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force"/>
     </ScalarVariable>
     <!-- index 50 -->
-    <ScalarVariable name="wheelset[3].right.Q" valueReference="49" description="Wheelset 3, right wheel: lateral wheel-rail force Q, N, positive pushing the rail outwards" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[3].left.Q" valueReference="49" description="Wheelset 3, left wheel: lateral wheel-rail force Q, N, positive pushing the rail outwards" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force"/>
     </ScalarVariable>
     <!-- index 51 -->
-    <ScalarVariable name="wheelset[3].right.QP" valueReference="50" description="Wheelset 3, right wheel: derailment coefficient Q/P (0 while off the rail)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[3].left.QP" valueReference="50" description="Wheelset 3, left wheel: derailment coefficient Q/P (0 while off the rail)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio"/>
     </ScalarVariable>
     <!-- index 52 -->
-    <ScalarVariable name="wheelset[3].right.unloading" valueReference="51" description="Wheelset 3, right wheel: unloading dP/P0 = (P0 - P)/P0, positive when the wheel unloads" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[3].left.unloading" valueReference="51" description="Wheelset 3, left wheel: unloading dP/P0 = (P0 - P)/P0, positive when the wheel unloads" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio"/>
     </ScalarVariable>
     <!-- index 53 -->
-    <ScalarVariable name="wheelset[3].y" valueReference="52" description="Wheelset 3: lateral displacement from the track centre line, m (left positive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[3].left.rail_y" valueReference="52" description="Wheelset 3, left wheel: lateral deflection of the rail head under it, m, positive outwards (0 with rail_lateral_stiffness = 0)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Length"/>
     </ScalarVariable>
     <!-- index 54 -->
-    <ScalarVariable name="wheelset[3].yaw" valueReference="53" description="Wheelset 3: yaw angle, rad (front to the left positive)" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Angle"/>
+    <ScalarVariable name="wheelset[3].right.N" valueReference="53" description="Wheelset 3, right wheel: total normal force over all contact patches, N" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force"/>
     </ScalarVariable>
     <!-- index 55 -->
-    <ScalarVariable name="wheelset[3].sumQP" valueReference="54" description="Wheelset 3: axle sum |Q/P| of its two wheels (Weinstock&apos;s quantity, eq. 3)" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Ratio"/>
+    <ScalarVariable name="wheelset[3].right.P" valueReference="54" description="Wheelset 3, right wheel: vertical wheel-rail force P, N (upwards on the wheel)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force"/>
     </ScalarVariable>
     <!-- index 56 -->
-    <ScalarVariable name="wheelset[4].left.N" valueReference="55" description="Wheelset 4, left wheel: total normal force over all contact patches, N" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[3].right.Q" valueReference="55" description="Wheelset 3, right wheel: lateral wheel-rail force Q, N, positive pushing the rail outwards" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force"/>
     </ScalarVariable>
     <!-- index 57 -->
-    <ScalarVariable name="wheelset[4].left.P" valueReference="56" description="Wheelset 4, left wheel: vertical wheel-rail force P, N (upwards on the wheel)" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Force"/>
+    <ScalarVariable name="wheelset[3].right.QP" valueReference="56" description="Wheelset 3, right wheel: derailment coefficient Q/P (0 while off the rail)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Ratio"/>
     </ScalarVariable>
     <!-- index 58 -->
-    <ScalarVariable name="wheelset[4].left.Q" valueReference="57" description="Wheelset 4, left wheel: lateral wheel-rail force Q, N, positive pushing the rail outwards" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Force"/>
+    <ScalarVariable name="wheelset[3].right.unloading" valueReference="57" description="Wheelset 3, right wheel: unloading dP/P0 = (P0 - P)/P0, positive when the wheel unloads" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Ratio"/>
     </ScalarVariable>
     <!-- index 59 -->
-    <ScalarVariable name="wheelset[4].left.QP" valueReference="58" description="Wheelset 4, left wheel: derailment coefficient Q/P (0 while off the rail)" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Ratio"/>
+    <ScalarVariable name="wheelset[3].right.rail_y" valueReference="58" description="Wheelset 3, right wheel: lateral deflection of the rail head under it, m, positive outwards (0 with rail_lateral_stiffness = 0)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Length"/>
     </ScalarVariable>
     <!-- index 60 -->
-    <ScalarVariable name="wheelset[4].left.unloading" valueReference="59" description="Wheelset 4, left wheel: unloading dP/P0 = (P0 - P)/P0, positive when the wheel unloads" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Ratio"/>
+    <ScalarVariable name="wheelset[3].y" valueReference="59" description="Wheelset 3: lateral displacement from the track centre line, m (left positive)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Length"/>
     </ScalarVariable>
     <!-- index 61 -->
-    <ScalarVariable name="wheelset[4].right.N" valueReference="60" description="Wheelset 4, right wheel: total normal force over all contact patches, N" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Force"/>
+    <ScalarVariable name="wheelset[3].yaw" valueReference="60" description="Wheelset 3: yaw angle, rad (front to the left positive)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Angle"/>
     </ScalarVariable>
     <!-- index 62 -->
-    <ScalarVariable name="wheelset[4].right.P" valueReference="61" description="Wheelset 4, right wheel: vertical wheel-rail force P, N (upwards on the wheel)" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Force"/>
+    <ScalarVariable name="wheelset[3].sumQP" valueReference="61" description="Wheelset 3: axle sum |Q/P| of its two wheels (Weinstock&apos;s quantity, eq. 3)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Ratio"/>
     </ScalarVariable>
     <!-- index 63 -->
-    <ScalarVariable name="wheelset[4].right.Q" valueReference="62" description="Wheelset 4, right wheel: lateral wheel-rail force Q, N, positive pushing the rail outwards" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[4].left.N" valueReference="62" description="Wheelset 4, left wheel: total normal force over all contact patches, N" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force"/>
     </ScalarVariable>
     <!-- index 64 -->
-    <ScalarVariable name="wheelset[4].right.QP" valueReference="63" description="Wheelset 4, right wheel: derailment coefficient Q/P (0 while off the rail)" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Ratio"/>
+    <ScalarVariable name="wheelset[4].left.P" valueReference="63" description="Wheelset 4, left wheel: vertical wheel-rail force P, N (upwards on the wheel)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force"/>
     </ScalarVariable>
     <!-- index 65 -->
-    <ScalarVariable name="wheelset[4].right.unloading" valueReference="64" description="Wheelset 4, right wheel: unloading dP/P0 = (P0 - P)/P0, positive when the wheel unloads" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Ratio"/>
+    <ScalarVariable name="wheelset[4].left.Q" valueReference="64" description="Wheelset 4, left wheel: lateral wheel-rail force Q, N, positive pushing the rail outwards" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force"/>
     </ScalarVariable>
     <!-- index 66 -->
-    <ScalarVariable name="wheelset[4].y" valueReference="65" description="Wheelset 4: lateral displacement from the track centre line, m (left positive)" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Length"/>
-    </ScalarVariable>
-    <!-- index 67 -->
-    <ScalarVariable name="wheelset[4].yaw" valueReference="66" description="Wheelset 4: yaw angle, rad (front to the left positive)" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Angle"/>
-    </ScalarVariable>
-    <!-- index 68 -->
-    <ScalarVariable name="wheelset[4].sumQP" valueReference="67" description="Wheelset 4: axle sum |Q/P| of its two wheels (Weinstock&apos;s quantity, eq. 3)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[4].left.QP" valueReference="65" description="Wheelset 4, left wheel: derailment coefficient Q/P (0 while off the rail)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio"/>
     </ScalarVariable>
-    <!-- index 69 -->
-    <ScalarVariable name="body.az" valueReference="68" description="Car body vertical acceleration at its centre of mass, m/s2 (without gravity)" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Acceleration"/>
+    <!-- index 67 -->
+    <ScalarVariable name="wheelset[4].left.unloading" valueReference="66" description="Wheelset 4, left wheel: unloading dP/P0 = (P0 - P)/P0, positive when the wheel unloads" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Ratio"/>
     </ScalarVariable>
-    <!-- index 70 -->
-    <ScalarVariable name="body.ay" valueReference="69" description="Car body lateral acceleration at its centre of mass, m/s2 (left positive)" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Acceleration"/>
-    </ScalarVariable>
-    <!-- index 71 -->
-    <ScalarVariable name="body.z" valueReference="70" description="Car body vertical displacement from its static position, m" causality="output" variability="continuous" initial="calculated">
+    <!-- index 68 -->
+    <ScalarVariable name="wheelset[4].left.rail_y" valueReference="67" description="Wheelset 4, left wheel: lateral deflection of the rail head under it, m, positive outwards (0 with rail_lateral_stiffness = 0)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Length"/>
     </ScalarVariable>
+    <!-- index 69 -->
+    <ScalarVariable name="wheelset[4].right.N" valueReference="68" description="Wheelset 4, right wheel: total normal force over all contact patches, N" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- index 70 -->
+    <ScalarVariable name="wheelset[4].right.P" valueReference="69" description="Wheelset 4, right wheel: vertical wheel-rail force P, N (upwards on the wheel)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- index 71 -->
+    <ScalarVariable name="wheelset[4].right.Q" valueReference="70" description="Wheelset 4, right wheel: lateral wheel-rail force Q, N, positive pushing the rail outwards" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
     <!-- index 72 -->
-    <ScalarVariable name="body.roll" valueReference="71" description="Car body roll angle, rad (left side up positive)" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Angle"/>
+    <ScalarVariable name="wheelset[4].right.QP" valueReference="71" description="Wheelset 4, right wheel: derailment coefficient Q/P (0 while off the rail)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Ratio"/>
     </ScalarVariable>
     <!-- index 73 -->
-    <ScalarVariable name="limit.nadal" valueReference="72" description="Nadal&apos;s limit of Q/P (paper eq. 2) for the wheel profile&apos;s maximum flange angle and mu" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[4].right.unloading" valueReference="72" description="Wheelset 4, right wheel: unloading dP/P0 = (P0 - P)/P0, positive when the wheel unloads" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio"/>
     </ScalarVariable>
     <!-- index 74 -->
-    <ScalarVariable name="limit.weinstock" valueReference="73" description="Weinstock&apos;s limit of the axle sum of |Q/P| (paper eq. 3)" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Ratio"/>
+    <ScalarVariable name="wheelset[4].right.rail_y" valueReference="73" description="Wheelset 4, right wheel: lateral deflection of the rail head under it, m, positive outwards (0 with rail_lateral_stiffness = 0)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Length"/>
     </ScalarVariable>
     <!-- index 75 -->
-    <ScalarVariable name="derailment.nadal" valueReference="74" description="Latched: some wheel&apos;s Q/P reached Nadal&apos;s limit (eq. 2)" causality="output" variability="discrete" initial="calculated">
-      <Boolean/>
+    <ScalarVariable name="wheelset[4].y" valueReference="74" description="Wheelset 4: lateral displacement from the track centre line, m (left positive)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Length"/>
     </ScalarVariable>
     <!-- index 76 -->
-    <ScalarVariable name="derailment.weinstock" valueReference="75" description="Latched: some axle&apos;s sum |Q/P| reached Weinstock&apos;s limit (eq. 3)" causality="output" variability="discrete" initial="calculated">
-      <Boolean/>
+    <ScalarVariable name="wheelset[4].yaw" valueReference="75" description="Wheelset 4: yaw angle, rad (front to the left positive)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Angle"/>
     </ScalarVariable>
     <!-- index 77 -->
-    <ScalarVariable name="derailment.british" valueReference="76" description="Latched: Q/P above 1.2 for 0.05 s or more, or dP/P0 at 0.6 or more (eq. 4)" causality="output" variability="discrete" initial="calculated">
-      <Boolean/>
-    </ScalarVariable>
-    <!-- index 78 -->
-    <ScalarVariable name="derailment.japanese" valueReference="77" description="Latched: Q/P at or above 0.8 for 0.05 s or more, or at or above 0.04/dt for a shorter exceedance of duration dt (eq. 5)" causality="output" variability="discrete" initial="calculated">
-      <Boolean/>
-    </ScalarVariable>
-    <!-- index 79 -->
-    <ScalarVariable name="derailment.china" valueReference="78" description="Latched: Q/P above 1.0" causality="output" variability="discrete" initial="calculated">
-      <Boolean/>
-    </ScalarVariable>
-    <!-- index 80 -->
-    <ScalarVariable name="derailment.north_america" valueReference="79" description="Latched: truck-side L/V above 0.6 over 5 ft of travel (49 CFR, see docs/assessment.md)" causality="output" variability="discrete" initial="calculated">
-      <Boolean/>
-    </ScalarVariable>
-    <!-- index 81 -->
-    <ScalarVariable name="max.QP" valueReference="80" description="Running maximum of Q/P over all wheels since the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[4].sumQP" valueReference="76" description="Wheelset 4: axle sum |Q/P| of its two wheels (Weinstock&apos;s quantity, eq. 3)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio"/>
     </ScalarVariable>
+    <!-- index 78 -->
+    <ScalarVariable name="body.az" valueReference="77" description="Car body vertical acceleration at its centre of mass, m/s2 (without gravity)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Acceleration"/>
+    </ScalarVariable>
+    <!-- index 79 -->
+    <ScalarVariable name="body.ay" valueReference="78" description="Car body lateral acceleration at its centre of mass, m/s2 (left positive)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Acceleration"/>
+    </ScalarVariable>
+    <!-- index 80 -->
+    <ScalarVariable name="body.z" valueReference="79" description="Car body vertical displacement from its static position, m" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Length"/>
+    </ScalarVariable>
+    <!-- index 81 -->
+    <ScalarVariable name="body.roll" valueReference="80" description="Car body roll angle, rad (left side up positive)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Angle"/>
+    </ScalarVariable>
     <!-- index 82 -->
-    <ScalarVariable name="max.sumQP" valueReference="81" description="Running maximum of the axle sum |Q/P| since the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="limit.nadal" valueReference="81" description="Nadal&apos;s limit of Q/P (paper eq. 2) for the wheel profile&apos;s maximum flange angle and mu" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio"/>
     </ScalarVariable>
     <!-- index 83 -->
-    <ScalarVariable name="max.unloading" valueReference="82" description="Running maximum of the wheel unloading dP/P0 since the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="limit.weinstock" valueReference="82" description="Weinstock&apos;s limit of the axle sum of |Q/P| (paper eq. 3)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio"/>
     </ScalarVariable>
     <!-- index 84 -->
-    <ScalarVariable name="max.body_az" valueReference="83" description="Running maximum of |body.az| since the start, m/s2" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Acceleration"/>
+    <ScalarVariable name="derailment.nadal" valueReference="83" description="Latched: some wheel&apos;s Q/P reached Nadal&apos;s limit (eq. 2)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
     </ScalarVariable>
     <!-- index 85 -->
-    <ScalarVariable name="max.body_ay" valueReference="84" description="Running maximum of |body.ay| since the start, m/s2" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Acceleration"/>
+    <ScalarVariable name="derailment.weinstock" valueReference="84" description="Latched: some axle&apos;s sum |Q/P| reached Weinstock&apos;s limit (eq. 3)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
     </ScalarVariable>
     <!-- index 86 -->
-    <ScalarVariable name="ride.sperling_z" valueReference="85" description="Sperling ride index Wz, vertical, of the car body acceleration since the start" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Ratio"/>
+    <ScalarVariable name="derailment.british" valueReference="85" description="Latched: Q/P above 1.2 for 0.05 s or more, or dP/P0 at 0.6 or more (eq. 4)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
     </ScalarVariable>
     <!-- index 87 -->
-    <ScalarVariable name="ride.sperling_y" valueReference="86" description="Sperling ride index Wz, lateral, of the car body acceleration since the start" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Ratio"/>
+    <ScalarVariable name="derailment.japanese" valueReference="86" description="Latched: Q/P at or above 0.8 for 0.05 s or more, or at or above 0.04/dt for a shorter exceedance of duration dt (eq. 5)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
     </ScalarVariable>
     <!-- index 88 -->
-    <ScalarVariable name="ride.comfort_nmv" valueReference="87" description="EN 12299 mean comfort index N_MV of the car body at its centre of mass (Wb vertical, Wd lateral and longitudinal, 5 s blocks, 95th percentile); 0 until ride.comfort_blocks &gt;= 1" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Ratio"/>
+    <ScalarVariable name="derailment.china" valueReference="87" description="Latched: Q/P above 1.0" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
     </ScalarVariable>
     <!-- index 89 -->
-    <ScalarVariable name="ride.comfort_blocks" valueReference="88" description="Completed 5 s blocks behind ride.comfort_nmv (the standard&apos;s window is 60 blocks, 5 minutes)" causality="output" variability="discrete" initial="calculated">
-      <Integer/>
+    <ScalarVariable name="derailment.north_america" valueReference="88" description="Latched: truck-side L/V above 0.6 over 5 ft of travel (49 CFR, see docs/assessment.md)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
     </ScalarVariable>
     <!-- index 90 -->
-    <ScalarVariable name="derailed" valueReference="89" description="A wheel has physically derailed (flange tip past the rail crown, or lifted above the rail top); the run stops there" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="max.QP" valueReference="89" description="Running maximum of Q/P over all wheels since the start" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Ratio"/>
+    </ScalarVariable>
+    <!-- index 91 -->
+    <ScalarVariable name="max.sumQP" valueReference="90" description="Running maximum of the axle sum |Q/P| since the start" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Ratio"/>
+    </ScalarVariable>
+    <!-- index 92 -->
+    <ScalarVariable name="max.unloading" valueReference="91" description="Running maximum of the wheel unloading dP/P0 since the start" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Ratio"/>
+    </ScalarVariable>
+    <!-- index 93 -->
+    <ScalarVariable name="max.body_az" valueReference="92" description="Running maximum of |body.az| since the start, m/s2" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Acceleration"/>
+    </ScalarVariable>
+    <!-- index 94 -->
+    <ScalarVariable name="max.body_ay" valueReference="93" description="Running maximum of |body.ay| since the start, m/s2" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Acceleration"/>
+    </ScalarVariable>
+    <!-- index 95 -->
+    <ScalarVariable name="ride.sperling_z" valueReference="94" description="Sperling ride index Wz, vertical, of the car body acceleration since the start" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Ratio"/>
+    </ScalarVariable>
+    <!-- index 96 -->
+    <ScalarVariable name="ride.sperling_y" valueReference="95" description="Sperling ride index Wz, lateral, of the car body acceleration since the start" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Ratio"/>
+    </ScalarVariable>
+    <!-- index 97 -->
+    <ScalarVariable name="ride.comfort_nmv" valueReference="96" description="EN 12299 mean comfort index N_MV of the car body at its centre of mass (Wb vertical, Wd lateral and longitudinal, 5 s blocks, 95th percentile); 0 until ride.comfort_blocks &gt;= 1" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Ratio"/>
+    </ScalarVariable>
+    <!-- index 98 -->
+    <ScalarVariable name="ride.comfort_blocks" valueReference="97" description="Completed 5 s blocks behind ride.comfort_nmv (the standard&apos;s window is 60 blocks, 5 minutes)" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 99 -->
+    <ScalarVariable name="derailed" valueReference="98" description="A wheel has physically derailed (flange tip past the rail crown, or lifted above the rail top); the run stops there" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="14"/>
       <Unknown index="15"/>
       <Unknown index="16"/>
       <Unknown index="17"/>
@@ -509,9 +551,17 @@
       <Unknown index="88"/>
       <Unknown index="89"/>
       <Unknown index="90"/>
+      <Unknown index="91"/>
+      <Unknown index="92"/>
+      <Unknown index="93"/>
+      <Unknown index="94"/>
+      <Unknown index="95"/>
+      <Unknown index="96"/>
+      <Unknown index="97"/>
+      <Unknown index="98"/>
+      <Unknown index="99"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="14"/>
       <Unknown index="15"/>
       <Unknown index="16"/>
       <Unknown index="17"/>
@@ -588,6 +638,15 @@
       <Unknown index="88"/>
       <Unknown index="89"/>
       <Unknown index="90"/>
+      <Unknown index="91"/>
+      <Unknown index="92"/>
+      <Unknown index="93"/>
+      <Unknown index="94"/>
+      <Unknown index="95"/>
+      <Unknown index="96"/>
+      <Unknown index="97"/>
+      <Unknown index="98"/>
+      <Unknown index="99"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -140,6 +140,19 @@ pub static FRICTION_COEFFICIENT: DeclaredType = DeclaredType {
     unit: &ONE,
     display_unit: None,
 };
+/// Newton per metre (the rail's lateral stiffness); MN/m for display.
+pub static NEWTON_PER_METRE: Unit = Unit {
+    name: "N/m",
+    base: base(1, 0, -2, 0),
+    display: &[("MN/m", 1e-6, 0.0)],
+};
+/// Translational stiffness.
+pub static STIFFNESS: DeclaredType = DeclaredType {
+    name: "TranslationalSpringConstant",
+    quantity: "TranslationalSpringConstant",
+    unit: &NEWTON_PER_METRE,
+    display_unit: Some("MN/m"),
+};
 /// Force.
 pub static FORCE: DeclaredType = DeclaredType {
     name: "Force",
@@ -405,6 +418,14 @@ fn build() -> Vec<Variable> {
             Some(f64::from(simulation::CREEP_FASTSIM_TABLE)),
             P::Integer(|p| p.creep_model, |p, v| p.creep_model = v),
         ),
+        Variable::parameter(
+            "rail_lateral_stiffness",
+            Type::Real(Some(&STIFFNESS)),
+            "Lateral stiffness of the rail head under each wheel, N/m, a massless spring in series with the contact: 0 = rigid rail (the paper's, default), else 1e6..1e10 (ballasted track about 3e7)",
+            Some(0.0),
+            Some(simulation::RAIL_LATERAL_STIFFNESS_MAX),
+            P::Real(|p| p.rail_lateral_stiffness, |p, v| p.rail_lateral_stiffness = v),
+        ),
     ];
     // ---- outputs -------------------------------------------------------------------
     let real = |name: String,
@@ -478,6 +499,7 @@ fn build() -> Vec<Variable> {
                 |o, k| o.wheel[k / 2][k % 2].qp,
             ));
             rows.push(real(format!("wheelset[{n}].{side}.unloading"), &RATIO, format!("Wheelset {n}, {side} wheel: unloading dP/P0 = (P0 - P)/P0, positive when the wheel unloads"), k, |o, k| o.wheel[k / 2][k % 2].unloading));
+            rows.push(real(format!("wheelset[{n}].{side}.rail_y"), &LENGTH, format!("Wheelset {n}, {side} wheel: lateral deflection of the rail head under it, m, positive outwards (0 with rail_lateral_stiffness = 0)"), k, |o, k| o.wheel[k / 2][k % 2].rail_y));
         }
         rows.push(real(
             format!("wheelset[{n}].y"),

@@ -17,7 +17,7 @@ use std::sync::Arc;
 
 use crate::model::assess::{AssessInput, Assessment, AssessmentSettings, WheelInput};
 use crate::model::bodies::{ROLL, X, Y, YAW, Z};
-use crate::model::contact::{ContactGeometry, WheelRailContact};
+use crate::model::contact::{ContactGeometry, WheelRailContact, WheelsetPose};
 use crate::model::creep::{CreepModel, CreepSolver};
 use crate::model::newmark::{Newmark, NewmarkError, NewmarkSettings};
 use crate::model::profile::{RailProfile, Side, WheelProfile};
@@ -61,6 +61,13 @@ pub const CREEP_POLACH: i32 = 2;
 pub const CREEP_FASTSIM_TABLE: i32 = 3;
 /// Longest admitted fade-in of the irregularity, m.
 pub const FADE_IN_MAX: f64 = 1000.0;
+/// Softest admitted rail lateral stiffness (per wheel), N/m, besides 0 (rigid): 1 MN/m lets a
+/// 50 kN flange force move the rail head by 50 mm, beyond any fastening, and lower values
+/// would move it past the flange.
+pub const RAIL_LATERAL_STIFFNESS_MIN: f64 = 1e6;
+/// Stiffest admitted rail lateral stiffness, N/m: 1e10 is ten times the flange contact's
+/// ~1e9 N/m, where the rail is practically rigid again.
+pub const RAIL_LATERAL_STIFFNESS_MAX: f64 = 1e10;
 
 /// The model's parameters, SI. Each field is one row of the FMI variable table
 /// (`fmi2::variables`), which gives its start value, range and description.
@@ -93,6 +100,10 @@ pub struct Parameters {
     pub rail_profile: String,
     /// Tangential contact model: 1 FASTSIM (default), 2 Polach, 3 tabulated FASTSIM.
     pub creep_model: i32,
+    /// Lateral stiffness of the rail head under each wheel, N/m: a massless spring to the
+    /// ground in series with the contact (docs/wagon.md). 0 = rigid rail, the paper's and
+    /// the default; otherwise 1e6..1e10 N/m (published ballasted track: 2e7-5e7 N/m).
+    pub rail_lateral_stiffness: f64,
 }
 
 impl Default for Parameters {
@@ -111,6 +122,7 @@ impl Default for Parameters {
             wheel_profile: "profiles/s1002.txt".to_string(),
             rail_profile: "profiles/uic60.txt".to_string(),
             creep_model: CREEP_FASTSIM,
+            rail_lateral_stiffness: 0.0,
         }
     }
 }
@@ -172,6 +184,15 @@ impl Parameters {
                 "0 <= fade_in_length <= 1000 m",
             );
         }
+        let k_r = self.rail_lateral_stiffness;
+        if !(k_r == 0.0 || (RAIL_LATERAL_STIFFNESS_MIN..=RAIL_LATERAL_STIFFNESS_MAX).contains(&k_r))
+        {
+            return out(
+                "rail_lateral_stiffness",
+                k_r,
+                "0 (rigid rail) or 1e6 N/m <= rail_lateral_stiffness <= 1e10 N/m",
+            );
+        }
         if !(CREEP_FASTSIM..=CREEP_FASTSIM_TABLE).contains(&self.creep_model) {
             return out(
                 "creep_model",
@@ -196,6 +217,9 @@ pub struct WheelOutputs {
     pub qp: f64,
     /// Wheel unloading (P0 - P)/P0, positive when the wheel unloads.
     pub unloading: f64,
+    /// Lateral deflection of the rail head under the wheel, m, positive outwards (0 on the
+    /// rigid rail).
+    pub rail_y: f64,
 }
 
 /// Every declared output, SI. Each field is one row (or one loop of rows) of the FMI
@@ -381,8 +405,9 @@ pub fn resolve_resource(resources: &Path, name: &str) -> PathBuf {
 /// check; S1002 treads run below 0.05 rad, the flange root starts near 0.4 rad.
 const FLANGE_CHECK_ANGLE: f64 = 0.35;
 
-/// Magic of the saved simulation state ("RWSIM" + version 1).
-const STATE_MAGIC: u64 = 0x5257_5349_4d00_0001;
+/// Magic of the saved simulation state ("RWSIM" + version 2: the wheel forces carry the
+/// rail head deflection).
+const STATE_MAGIC: u64 = 0x5257_5349_4d00_0002;
 
 /// The whole simulation. Its state is a plain `Clone` value, so an FMU state is a clone.
 #[derive(Clone, Debug)]
@@ -469,6 +494,9 @@ impl Simulation {
         let flange_angle = wheel.max_flange_angle();
         let mut wagon = Wagon::new(&vehicle, &run, Arc::new(track), Arc::new(contact), creep)
             .map_err(|e| setup("vehicle_file")(&e))?;
+        wagon
+            .set_rail_lateral_stiffness(parameters.rail_lateral_stiffness)
+            .map_err(|e| setup("rail_lateral_stiffness")(&e))?;
         let (q, v, _) = wagon
             .static_equilibrium()
             .map_err(|e| setup("static equilibrium")(&e))?;
@@ -628,9 +656,14 @@ impl Simulation {
             let x = self
                 .wagon
                 .wheelset_track_position(i, t, q[wheelset_dof(i) + X]);
-            for side in [Side::Left, Side::Right] {
+            for (s, side) in [Side::Left, Side::Right].into_iter().enumerate() {
                 let rail_z = self.wagon.track().rail(side, x).z;
-                let climb = self.wagon.contact().flange_climb(side, &pose, rail_z);
+                // Relative to its rail head, which a flexible rail has moved by rail_y.
+                let relative = WheelsetPose {
+                    y: pose.y - forces[i][s].rail_y,
+                    ..pose
+                };
+                let climb = self.wagon.contact().flange_climb(side, &relative, rail_z);
                 if climb.tip_past_crown > 0.0 || climb.tip_height > 0.0 {
                     return Some(format!(
                         "wheelset {} {} wheel derailed at t = {t:.4} s, {x:.2} m along the track: \
@@ -736,7 +769,14 @@ impl Simulation {
         let forces = self.wagon.wheel_forces();
         for wheelset in forces {
             for w in wheelset {
-                for x in [w.normal, w.force.x, w.force.y, w.force.z, w.contact_angle] {
+                for x in [
+                    w.normal,
+                    w.force.x,
+                    w.force.y,
+                    w.force.z,
+                    w.contact_angle,
+                    w.rail_y,
+                ] {
                     word(out, x.to_bits());
                 }
                 word(out, w.patches as u64);
@@ -784,13 +824,14 @@ impl Simulation {
         let mut forces = *self.wagon.wheel_forces();
         for wheelset in forces.iter_mut() {
             for w in wheelset.iter_mut() {
-                let mut v = [0.0; 5];
+                let mut v = [0.0; 6];
                 for x in v.iter_mut() {
                     *x = f64::from_bits(word(&mut at)?);
                 }
                 w.normal = v[0];
                 w.force = nalgebra::Vector3::new(v[1], v[2], v[3]);
                 w.contact_angle = v[4];
+                w.rail_y = v[5];
                 w.patches = word(&mut at)? as usize;
             }
         }
@@ -833,6 +874,7 @@ fn wheel_outputs(f: &WheelForce, side: usize, p0: f64) -> WheelOutputs {
         lateral: outward,
         qp: if p > 0.0 { outward / p } else { 0.0 },
         unloading: (p0 - p) / p0,
+        rail_y: if side == 0 { f.rail_y } else { -f.rail_y },
     }
 }
 

@@ -67,7 +67,7 @@ use crate::model::newmark::{
 };
 use crate::model::profile::Side;
 use crate::model::suspension::SuspensionUnit;
-use crate::model::track::Track;
+use crate::model::track::{RailHeight, Track};
 use crate::model::vehicle::{VehicleParameters, GRAVITY};
 
 /// Degrees of freedom of the wagon (Table 1).
@@ -189,6 +189,8 @@ pub enum WagonError {
     },
     /// The speed is not positive and finite.
     Speed(f64),
+    /// The rail's lateral stiffness is not 0 (rigid) or positive and finite, N/m.
+    RailStiffness(f64),
     /// A connection constant is out of range (stiffness > 0, damping >= 0, finite).
     Connection {
         /// Which constant.
@@ -232,6 +234,10 @@ impl fmt::Display for WagonError {
                 height * 1e3
             ),
             WagonError::Speed(v) => write!(f, "speed {v} m/s must be positive and finite"),
+            WagonError::RailStiffness(k) => write!(
+                f,
+                "rail lateral stiffness {k} N/m out of range: 0 (rigid rail) or positive and finite"
+            ),
             WagonError::Connection { name, value } => write!(
                 f,
                 "{name} {value} out of range (stiffness > 0, damping >= 0, finite)"
@@ -340,6 +346,10 @@ pub struct WheelForce {
     pub patches: usize,
     /// Largest contact angle among the loaded patches, rad.
     pub contact_angle: f64,
+    /// Lateral deflection of the rail head under this wheel, m, track y (left positive): the
+    /// rail moves outwards under a flange force. 0 on the rigid track
+    /// ([`Wagon::rail_lateral_stiffness`] = 0).
+    pub rail_y: f64,
 }
 
 /// Contact forces of all wheels: `[wheelset][side]`, side 0 left, 1 right.
@@ -393,7 +403,8 @@ pub struct PotentialEnergy {
     pub suspension: f64,
     /// Centre plate pivot (translation and rocking), side pads and draft gear.
     pub connections: f64,
-    /// Hertz contact, 2/5 K_h delta^2.5 per patch (the integral of eq. 6's K_h delta^1.5).
+    /// Hertz contact, 2/5 K_h delta^2.5 per patch (the integral of eq. 6's K_h delta^1.5),
+    /// and on flexible rails the rail springs, 1/2 k_r y_r^2 per wheel.
     pub contact: f64,
 }
 
@@ -426,6 +437,10 @@ pub struct Wagon {
     yaw_dampers: [Link; 4],
     yaw_damper: crate::model::suspension::PiecewiseLinearDamper,
     connections: Connections,
+    /// Lateral stiffness of the rail head under each wheel, N/m; 0 = rigid rail (the paper's).
+    rail_lateral_stiffness: f64,
+    /// Contact evaluations made by the rail deflection solves (a cost counter, not state).
+    rail_solve_evaluations: u64,
     /// Distance of each wheelset behind the leading one along the track, m (0 for wheelset 1).
     wheelset_lag: [f64; N_WHEELSETS],
     track: Arc<Track>,
@@ -667,6 +682,8 @@ impl Wagon {
             yaw_dampers,
             yaw_damper: vehicle.yaw_damper,
             connections,
+            rail_lateral_stiffness: 0.0,
+            rail_solve_evaluations: 0,
             wheelset_lag,
             track,
             contact,
@@ -873,70 +890,219 @@ impl Wagon {
         self.force[CAR_BODY].x += fx;
     }
 
-    fn wheel_rail(&mut self, t: f64) {
+    /// Contact forces of wheel `side` of wheelset `i` with its rail head shifted laterally by
+    /// `rail_y` (m, track y): the contact search sees the wheelset at `pose.y - rail_y`. The
+    /// patch forces are added one by one to `force` and `moment` (the wheelset's accumulators,
+    /// in the order the rigid model always used, so a zero shift reproduces it bit for bit).
+    /// The rail head is massless: its lateral velocity is left out of the penetration rate and
+    /// the creepages.
+    #[allow(clippy::too_many_arguments)]
+    fn wheel_contact(
+        &self,
+        i: usize,
+        side: Side,
+        rail: RailHeight,
+        rail_y: f64,
+        omega_total: &Vector3<f64>,
+        force: &mut Vector3<f64>,
+        moment: &mut Vector3<f64>,
+    ) -> WheelForce {
         let v = self.speed;
         let rail_velocity = Vector3::new(-v, 0.0, 0.0);
+        let b = wheelset_body(i);
+        let kin = &self.kin[b];
+        let Inertia::Wheelset(ws) = &self.bodies[b].inertia else {
+            return WheelForce::default();
+        };
+        let pose = WheelsetPose {
+            y: kin.q[Y] - rail_y,
+            z: self.nominal_radius + kin.q[Z],
+            roll: kin.q[ROLL],
+            yaw: kin.q[YAW],
+        };
+        let mut patches = self.patches;
+        self.contact.patches(side, &pose, rail.z, &mut patches);
+        let mut wheel = WheelForce {
+            rail_y,
+            ..WheelForce::default()
+        };
+        for p in patches.as_slice() {
+            // Penetration rate: the wheel's geometric point approaching the rail
+            // surface, which rises under it at V dr/dx (spin moves the material
+            // tangentially only).
+            let v_geometric = kin.velocity + kin.omega.cross(&p.point);
+            let rate = -v_geometric.dot(&p.normal) + v * rail.slope * p.normal.z;
+            let n = normal_force(p.hertz_stiffness, self.contact_damping, p.penetration, rate);
+            if n <= 0.0 {
+                continue;
+            }
+            let v_wheel = ws.point_velocity(&kin.q, &kin.qd, &p.point);
+            let xi = creepage(
+                &v_wheel,
+                &rail_velocity,
+                &p.normal,
+                &p.longitudinal,
+                &p.lateral,
+                omega_total,
+                v,
+            )
+            .unwrap_or_default();
+            let t_force = self.creep.forces(
+                p.semi_axis_a,
+                p.semi_axis_b,
+                self.shear_modulus,
+                self.poisson_ratio,
+                self.friction_coefficient,
+                n,
+                &xi,
+            );
+            let f =
+                p.normal * n + p.longitudinal * t_force.longitudinal + p.lateral * t_force.lateral;
+            *force += f;
+            *moment += p.point.cross(&f) + p.normal * t_force.spin_moment;
+            wheel.normal += n;
+            wheel.force += f;
+            wheel.patches += 1;
+            wheel.contact_angle = wheel.contact_angle.max(p.contact_angle);
+        }
+        wheel
+    }
+
+    /// The rail head deflection under one wheel and that wheel's contact forces there.
+    ///
+    /// The rail head is held laterally by a massless spring k_r to the ground, in series with
+    /// the contact. With F_y(y_r) the track-y force of the rail on the wheel's patches when
+    /// the rail head sits at y_r, the force on the rail is -F_y and its equilibrium is
+    /// ```text
+    ///   g(y_r) = k_r y_r + F_y(y_r) = 0.
+    /// ```
+    /// Shifting the rail by y_r is moving the wheel by -y_r relative to it; F_y stiffens as
+    /// the wheel closes on its rail (dF_y/dy_r >= 0 wherever the lateral contact stiffness is
+    /// positive), so g is increasing and its root lies between 0 and y_max = -F_y(0) / k_r,
+    /// where g(y_max) = F_y(y_max) - F_y(0) has the other sign. The root is found on that
+    /// bracket by regula falsi with the Illinois modification, falling back to bisection
+    /// when the secant point leaves the bracket or the bracket stops shrinking, down to
+    /// |g| <= 1e-6 N (1e-6 of the 1 N Newmark residual tolerance) or a bracket of a few
+    /// ulps. If g(y_max) has the sign of g(0) (a non-monotone F_y) the bracket is widened by
+    /// doubling y_max (at most 60 times). The solve always runs (a wheel in the air returns
+    /// F_y(0) = 0 and y_r = 0 exactly), so the residual stays continuous.
+    #[allow(clippy::too_many_arguments)]
+    fn flexible_wheel_contact(
+        &mut self,
+        i: usize,
+        side: Side,
+        rail: RailHeight,
+        omega_total: &Vector3<f64>,
+        force: &mut Vector3<f64>,
+        moment: &mut Vector3<f64>,
+    ) -> WheelForce {
+        const FORCE_TOLERANCE: f64 = 1e-6;
+        const MAX_EVALUATIONS: u64 = 100;
+        let k = self.rail_lateral_stiffness;
+        let (f0, m0) = (*force, *moment);
+        let evaluations = std::cell::Cell::new(0u64);
+        // g(y) with the wheel's forces accumulated onto copies of the accumulators.
+        let eval = |w: &Wagon, y: f64| {
+            evaluations.set(evaluations.get() + 1);
+            let (mut f, mut m) = (f0, m0);
+            let wheel = w.wheel_contact(i, side, rail, y, omega_total, &mut f, &mut m);
+            (k * y + wheel.force.y, wheel, f, m)
+        };
+        let first = eval(self, 0.0);
+        let mut best = first;
+        if first.0 != 0.0 {
+            let (mut a, mut ga) = (0.0, first.0);
+            let mut b = -first.0 / k;
+            let mut hi = eval(self, b);
+            let mut widen = 0;
+            while hi.0 != 0.0 && hi.0.signum() == ga.signum() && widen < 60 {
+                // Not yet bracketed: the wheel's lateral force grew as the rail gave way.
+                if hi.0.abs() < best.0.abs() {
+                    best = hi;
+                }
+                a = b;
+                ga = hi.0;
+                b *= 2.0;
+                hi = eval(self, b);
+                widen += 1;
+            }
+            let mut gb = hi.0;
+            if hi.0.abs() < best.0.abs() {
+                best = hi;
+            }
+            if ga.signum() != gb.signum() && hi.0 != 0.0 {
+                // Illinois regula falsi on [a, b] with g(a) g(b) < 0.
+                let mut side_kept = 0i8;
+                while best.0.abs() > FORCE_TOLERANCE && evaluations.get() < MAX_EVALUATIONS {
+                    let width = (b - a).abs();
+                    if width <= 4.0 * f64::EPSILON * a.abs().max(b.abs()) {
+                        break;
+                    }
+                    let mut y = b - gb * (b - a) / (gb - ga);
+                    let (lo, up) = if a < b { (a, b) } else { (b, a) };
+                    if !(y > lo && y < up) {
+                        y = 0.5 * (a + b);
+                    }
+                    let trial = eval(self, y);
+                    if trial.0.abs() < best.0.abs() {
+                        best = trial;
+                    }
+                    if trial.0 == 0.0 {
+                        break;
+                    }
+                    if trial.0.signum() == gb.signum() {
+                        // y replaces b; a is kept: halve its value if it was kept before.
+                        b = y;
+                        gb = trial.0;
+                        if side_kept == -1 {
+                            ga *= 0.5;
+                        }
+                        side_kept = -1;
+                    } else {
+                        a = y;
+                        ga = trial.0;
+                        if side_kept == 1 {
+                            gb *= 0.5;
+                        }
+                        side_kept = 1;
+                    }
+                }
+            }
+        }
+        self.rail_solve_evaluations += evaluations.get();
+        let (_, wheel, f, m) = best;
+        *force = f;
+        *moment = m;
+        wheel
+    }
+
+    fn wheel_rail(&mut self, t: f64) {
         for i in 0..N_WHEELSETS {
             let b = wheelset_body(i);
             let kin = self.kin[b];
             let Inertia::Wheelset(ws) = self.bodies[b].inertia else {
                 continue;
             };
-            let pose = WheelsetPose {
-                y: kin.q[Y],
-                z: self.nominal_radius + kin.q[Z],
-                roll: kin.q[ROLL],
-                yaw: kin.q[YAW],
-            };
             let x_track = self.wheelset_track_position(i, t, kin.q[X]);
             let omega_total = ws.angular_velocity_track(&kin.q, &kin.qd);
             for (s, side) in [Side::Left, Side::Right].into_iter().enumerate() {
                 let rail = self.track.rail(side, x_track);
-                let mut patches = self.patches;
-                self.contact.patches(side, &pose, rail.z, &mut patches);
-                let mut wheel = WheelForce::default();
-                for p in patches.as_slice() {
-                    // Penetration rate: the wheel's geometric point approaching the rail
-                    // surface, which rises under it at V dr/dx (spin moves the material
-                    // tangentially only).
-                    let v_geometric = kin.velocity + kin.omega.cross(&p.point);
-                    let rate = -v_geometric.dot(&p.normal) + v * rail.slope * p.normal.z;
-                    let n =
-                        normal_force(p.hertz_stiffness, self.contact_damping, p.penetration, rate);
-                    if n <= 0.0 {
-                        continue;
-                    }
-                    let v_wheel = ws.point_velocity(&kin.q, &kin.qd, &p.point);
-                    let xi = creepage(
-                        &v_wheel,
-                        &rail_velocity,
-                        &p.normal,
-                        &p.longitudinal,
-                        &p.lateral,
+                let mut force = self.force[b];
+                let mut moment = self.moment[b];
+                self.wheel[i][s] = if self.rail_lateral_stiffness > 0.0 {
+                    self.flexible_wheel_contact(
+                        i,
+                        side,
+                        rail,
                         &omega_total,
-                        v,
+                        &mut force,
+                        &mut moment,
                     )
-                    .unwrap_or_default();
-                    let t_force = self.creep.forces(
-                        p.semi_axis_a,
-                        p.semi_axis_b,
-                        self.shear_modulus,
-                        self.poisson_ratio,
-                        self.friction_coefficient,
-                        n,
-                        &xi,
-                    );
-                    let f = p.normal * n
-                        + p.longitudinal * t_force.longitudinal
-                        + p.lateral * t_force.lateral;
-                    self.force[b] += f;
-                    self.moment[b] += p.point.cross(&f) + p.normal * t_force.spin_moment;
-                    wheel.normal += n;
-                    wheel.force += f;
-                    wheel.patches += 1;
-                    wheel.contact_angle = wheel.contact_angle.max(p.contact_angle);
-                }
-                self.wheel[i][s] = wheel;
+                } else {
+                    self.wheel_contact(i, side, rail, 0.0, &omega_total, &mut force, &mut moment)
+                };
+                self.force[b] = force;
+                self.moment[b] = moment;
             }
         }
     }
@@ -1038,6 +1204,30 @@ impl Wagon {
         Ok(())
     }
 
+    /// Lateral stiffness of the rail head under each wheel, N/m (0: rigid rail, the default).
+    pub fn rail_lateral_stiffness(&self) -> f64 {
+        self.rail_lateral_stiffness
+    }
+
+    /// Makes the rails laterally flexible: under each wheel the rail head rests on a massless
+    /// lateral spring of `stiffness` N/m in series with the contact (see
+    /// `flexible_wheel_contact`); 0 restores the rigid rail of the paper. Errors on a negative
+    /// or non-finite value, naming it.
+    pub fn set_rail_lateral_stiffness(&mut self, stiffness: f64) -> Result<(), WagonError> {
+        if !(stiffness.is_finite() && stiffness >= 0.0) {
+            return Err(WagonError::RailStiffness(stiffness));
+        }
+        self.rail_lateral_stiffness = stiffness;
+        Ok(())
+    }
+
+    /// Contact evaluations made by the rail deflection solves since the wagon was built
+    /// (0 on the rigid rail): their number over the residual evaluations is the cost factor
+    /// of the flexibility.
+    pub fn rail_solve_evaluations(&self) -> u64 {
+        self.rail_solve_evaluations
+    }
+
     /// Potential energy of the wagon at time `t` and coordinates `q`, J, by kind: gravity, the
     /// suspension springs (their Fig. 4a laws integrated, [`PiecewiseLinearSpring::energy`]),
     /// the centre plates (pivot 1/2 k d^2 while loaded, rocking 1/2 (k R^2 / 4) dphi^2 inside
@@ -1097,8 +1287,27 @@ impl Wagon {
             let x_track = self.wheelset_track_position(i, t, q[wheelset_dof(i) + X]);
             for side in [Side::Left, Side::Right] {
                 let rail = self.track.rail(side, x_track);
+                let mut shifted = pose;
+                if self.rail_lateral_stiffness > 0.0 {
+                    // The massless rail head sits where the contact force (at rest) balances
+                    // its spring; its energy is 1/2 k_r y_r^2 (a potential with mu = 0 and
+                    // no contact damping, where that force is the Hertz force alone).
+                    let b = wheelset_body(i);
+                    let omega = match &self.bodies[b].inertia {
+                        Inertia::Wheelset(ws) => {
+                            ws.angular_velocity_track(&self.kin[b].q, &self.kin[b].qd)
+                        }
+                        Inertia::Rigid(_) => Vector3::zeros(),
+                    };
+                    let (mut f, mut m) = (Vector3::zeros(), Vector3::zeros());
+                    let y_r = self
+                        .flexible_wheel_contact(i, side, rail, &omega, &mut f, &mut m)
+                        .rail_y;
+                    e.contact += 0.5 * self.rail_lateral_stiffness * y_r * y_r;
+                    shifted.y -= y_r;
+                }
                 let mut patches = self.patches;
-                self.contact.patches(side, &pose, rail.z, &mut patches);
+                self.contact.patches(side, &shifted, rail.z, &mut patches);
                 for p in patches.as_slice() {
                     e.contact += 0.4 * p.hertz_stiffness * p.penetration.powf(2.5);
                 }
