@@ -4,8 +4,16 @@
 //! `flexibility_study`.
 
 use std::path::PathBuf;
+use std::sync::Arc;
 
+use railwagon::model::contact::{ContactGeometry, WheelRailContact};
+use railwagon::model::creep::CreepSolver;
+use railwagon::model::newmark::{Newmark, NewmarkSettings};
+use railwagon::model::profile::{RailProfile, WheelProfile};
 use railwagon::model::simulation::{Parameters, Simulation, StepOutcome};
+use railwagon::model::track::{RailIrregularity, Track, TrackSpec};
+use railwagon::model::vehicle::VehicleParameters;
+use railwagon::model::wagon::{wheelset_dof, RunParameters, Wagon, N_DOF};
 
 fn resources() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("resources")
@@ -74,6 +82,159 @@ fn run(parameters: &Parameters, seconds: f64) -> Peaks {
         .map(|(n, _)| *n)
         .collect();
     p
+}
+
+/// FNV-1a over the bits of every coordinate and velocity.
+fn state_hash(s: &Simulation) -> u64 {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for x in s.stepper().q().iter().chain(s.stepper().v().iter()) {
+        h ^= x.to_bits();
+        h = h.wrapping_mul(0x0100_0000_01b3);
+    }
+    h
+}
+
+#[test]
+fn zero_rail_stiffness_is_the_rigid_model_bit_for_bit() {
+    // The expected bits were printed by the rigid model before the flexibility existed
+    // (commit 657060b, same program: default parameters, grade 1, dissimilar, 40 m/s, one
+    // 0.7 s communication step; the default internal step 1e-4 s). k_r = 0 must take the
+    // rigid code path and reproduce them exactly, with every rail_y output 0.
+    let parameters = Parameters {
+        rail_lateral_stiffness: 0.0,
+        ..Parameters::default()
+    };
+    assert_eq!(parameters, Parameters::default(), "0 is the default");
+    let mut s = Simulation::new(&parameters, &resources()).expect("simulation");
+    assert_eq!(s.do_step(0.7), Ok(StepOutcome::Continue));
+    let o = s.outputs();
+    assert_eq!(state_hash(&s), 0x3339_1e86_3657_3a07, "q, v bits");
+    assert_eq!(o.wheel[0][0].normal.to_bits(), 0x40df_abc8_e8c4_ae71);
+    assert_eq!(o.max_qp.to_bits(), 0x3f86_06fa_4252_820a);
+    assert_eq!(o.wheelset_y[0].to_bits(), 0x3f74_5397_cf00_3aed);
+    assert!(o.wheel.iter().flatten().all(|w| w.rail_y == 0.0));
+    assert_eq!(s.wagon().rail_solve_evaluations(), 0);
+}
+
+/// The wagon on ideal track (mu = 0.5, 40 m/s) at its static equilibrium, with wheelset 1
+/// thrown at its left flange: moved 5.5 mm to the left (its flange touches at ~6.5 mm) with
+/// lateral velocity `v0` m/s. Runs 0.1 s at 1e-4 s (Newmark with
+/// the simulation's tolerances, no halving allowed) and returns the largest outward lateral
+/// force on that wheel, N, the largest contact angle there, rad, and the largest rail_y, m.
+fn flange_impact(rail_lateral_stiffness: f64, v0: f64) -> (f64, f64, f64) {
+    let geometry = ContactGeometry::default();
+    let contact = WheelRailContact::new(&WheelProfile::s1002(), &RailProfile::uic60(), &geometry)
+        .expect("contact");
+    let track = Track::new(&TrackSpec::synthetic(0, RailIrregularity::Similar, 1)).expect("track");
+    let run = RunParameters {
+        speed: 40.0,
+        friction_coefficient: 0.5,
+        shear_modulus: geometry.young_modulus / (2.0 * (1.0 + geometry.poisson_ratio)),
+        poisson_ratio: geometry.poisson_ratio,
+    };
+    let mut w = Wagon::new(
+        &VehicleParameters::default_passenger_wagon(),
+        &run,
+        Arc::new(track),
+        Arc::new(contact),
+        CreepSolver::default(),
+    )
+    .expect("wagon");
+    w.set_rail_lateral_stiffness(rail_lateral_stiffness)
+        .expect("stiffness");
+    let (mut q, mut v, _) = w.static_equilibrium().expect("equilibrium");
+    q[wheelset_dof(0) + 1] = 5.5e-3;
+    v[wheelset_dof(0) + 1] = v0;
+    let settings = NewmarkSettings {
+        residual_tolerance: 1.0,
+        displacement_tolerance: 1e-10,
+        max_halvings: 0,
+        ..NewmarkSettings::default()
+    };
+    let mut nm = Newmark::<N_DOF>::new(settings, &mut w, 0.0, &q, &v).expect("newmark");
+    let (mut peak, mut angle, mut rail) = (0.0f64, 0.0f64, 0.0f64);
+    for k in 1..=1000 {
+        nm.step_with_halving(&mut w, k as f64 * 1e-4, 0)
+            .unwrap_or_else(|e| panic!("k_r {rail_lateral_stiffness}: step {k}: {e}"));
+        let left = w.wheel_forces()[0][0];
+        peak = peak.max(-left.force.y);
+        angle = angle.max(left.contact_angle);
+        rail = rail.max(left.rail_y);
+    }
+    (peak, angle, rail)
+}
+
+#[test]
+fn flexible_rail_converges_and_softens_a_flange_impact() {
+    // A wheelset thrown at its flange at 0.5 m/s: on the rigid rail the impact meets the
+    // ~1e9 N/m flange contact; with k_r = 3e7 N/m in series the contact is some 30 times
+    // softer, so for the same kinetic energy the peak force falls (for a linear spring by
+    // sqrt(k_series / k_c)). Every step converges without halving; the rail moves outwards.
+    let v0 = 0.5;
+    let (rigid, rigid_angle, rigid_rail) = flange_impact(0.0, v0);
+    let (flexible, flexible_angle, flexible_rail) = flange_impact(RAIL_STIFFNESS, v0);
+    println!(
+        "peak Q rigid {rigid:.0} N (angle {rigid_angle:.3} rad), flexible {flexible:.0} N \
+         (angle {flexible_angle:.3} rad, rail_y {:.3} mm)",
+        flexible_rail * 1e3
+    );
+    assert!(rigid_angle > 0.35, "the rigid run reaches the flange");
+    assert!(flexible_angle > 0.35, "the flexible run reaches the flange");
+    assert_eq!(rigid_rail, 0.0);
+    assert!(flexible < 0.8 * rigid, "{flexible} N vs {rigid} N");
+    // The rail head deflection is that peak's Q / k_r or less (y_r = Q / k_r at each step).
+    assert!(flexible_rail > 0.0 && flexible_rail <= flexible / RAIL_STIFFNESS * (1.0 + 1e-9));
+}
+
+#[test]
+fn flexible_rail_simulation_saves_and_restores_rail_y() {
+    // The FMU path: rail_lateral_stiffness reaches the wagon, rail_y is output, and a restored
+    // state continues bit for bit (rail_y is in the saved wheel forces).
+    let parameters = Parameters {
+        speed: 80.0,
+        rail_lateral_stiffness: RAIL_STIFFNESS,
+        ..Parameters::default()
+    };
+    let mut a = Simulation::new(&parameters, &resources()).expect("simulation");
+    a.do_step(0.1).unwrap();
+    let mut blob = Vec::new();
+    a.save_state(&mut blob);
+    a.do_step(0.1).unwrap();
+    let mut b = Simulation::new(&parameters, &resources()).expect("simulation");
+    b.restore_state(&blob).unwrap();
+    b.do_step(0.1).unwrap();
+    assert_eq!(a.outputs(), b.outputs());
+    let o = a.outputs();
+    // Left rail_y is the left wheel's rail moved outwards (+y), the right one's outwards (-y):
+    // both follow the sign of Q on the tread too, since y_r = Q / k_r.
+    for w in o.wheel.iter().flatten() {
+        assert!(
+            (w.rail_y * RAIL_STIFFNESS - w.lateral).abs() < 1e-3,
+            "{w:?}"
+        );
+    }
+    assert!(o.wheel.iter().flatten().any(|w| w.rail_y.abs() > 1e-6));
+    assert!(a.wagon().rail_solve_evaluations() > 0);
+}
+
+#[test]
+fn rail_lateral_stiffness_out_of_range_is_refused_by_name() {
+    for bad in [-1.0, 1.0, 0.5e6, 1.1e10, f64::NAN, f64::INFINITY] {
+        let p = Parameters {
+            rail_lateral_stiffness: bad,
+            ..Parameters::default()
+        };
+        let message = p.validate().unwrap_err().to_string();
+        assert!(message.contains("rail_lateral_stiffness"), "{message}");
+        assert!(message.contains("0 (rigid rail) or 1e6"), "{message}");
+    }
+    for good in [0.0, 1e6, RAIL_STIFFNESS, 1e10] {
+        let p = Parameters {
+            rail_lateral_stiffness: good,
+            ..Parameters::default()
+        };
+        assert_eq!(p.validate(), Ok(()), "{good}");
+    }
 }
 
 #[test]

@@ -1533,6 +1533,174 @@ mod tests {
         }
     }
 
+    /// A frictionless wagon on ideal track at its static equilibrium (velocities zero): the
+    /// wheel-rail force is then the Hertz force alone, a function of the pose.
+    fn frictionless_at_rest() -> (Wagon, Dofs) {
+        let vehicle = VehicleParameters::default_passenger_wagon();
+        let geometry = ContactGeometry::default();
+        let contact =
+            WheelRailContact::new(&WheelProfile::s1002(), &RailProfile::uic60(), &geometry)
+                .unwrap();
+        let track = Track::new(&TrackSpec::synthetic(0, RailIrregularity::Similar, 1)).unwrap();
+        let run = RunParameters {
+            speed: 40.0,
+            friction_coefficient: 0.0,
+            shear_modulus: geometry.young_modulus / (2.0 * (1.0 + geometry.poisson_ratio)),
+            poisson_ratio: geometry.poisson_ratio,
+        };
+        let mut w = Wagon::new(
+            &vehicle,
+            &run,
+            Arc::new(track),
+            Arc::new(contact),
+            CreepSolver::default(),
+        )
+        .unwrap();
+        let (q, _, _) = w.static_equilibrium().unwrap();
+        (w, q)
+    }
+
+    /// The left wheel of wheelset 1 with the wheelset moved to `y` (m) from equilibrium `q`,
+    /// at rest: rigid rail (stiffness 0) or the rail deflection solve.
+    fn left_wheel(w: &mut Wagon, q: &Dofs, y: f64) -> WheelForce {
+        let mut q = *q;
+        q[wheelset_dof(0) + Y] = y;
+        w.kinematics(&q, &Dofs::zeros());
+        let rail = w.track.rail(Side::Left, 0.0);
+        let (mut f, mut m) = (Vector3::zeros(), Vector3::zeros());
+        let omega = Vector3::zeros();
+        if w.rail_lateral_stiffness > 0.0 {
+            w.flexible_wheel_contact(0, Side::Left, rail, &omega, &mut f, &mut m)
+        } else {
+            w.wheel_contact(0, Side::Left, rail, 0.0, &omega, &mut f, &mut m)
+        }
+    }
+
+    /// Lateral position of wheelset 1 (from `q`, rigid rail) at which its left flange first
+    /// carries a patch steeper than 0.6 rad, m, by a 10 micrometre scan from 0 to 15 mm.
+    fn flange_touch(w: &mut Wagon, q: &Dofs) -> f64 {
+        let stiffness = w.rail_lateral_stiffness;
+        w.rail_lateral_stiffness = 0.0;
+        let y = (0..1500)
+            .map(|k| k as f64 * 1e-5)
+            .find(|&y| left_wheel(w, q, y).contact_angle > 0.6)
+            .expect("flange contact within 15 mm");
+        w.rail_lateral_stiffness = stiffness;
+        y
+    }
+
+    #[test]
+    fn flexible_rail_under_a_held_flange_load_is_the_series_spring() {
+        // A wheelset held 0.5 mm past its rigid-rail flange touch (z, roll, yaw fixed at the
+        // static equilibrium, at rest, mu = 0: the force is the Hertz force alone); on the
+        // flexible rail the wheel then bears on its flange root (contact angle above the 0.35
+        // rad the simulation counts as flanging) with about 30 kN. Closed forms of a
+        // massless rail spring k_r in series with the contact:
+        //   rail deflection y_r = Q / k_r (Q the outward lateral load, -F_y on the left wheel),
+        //   lateral stiffness dQ/dy = 1 / (1 / k_c + 1 / k_r), k_c = dQ/du of the rigid contact
+        //   at the same wheel-to-rail offset u = y - y_r.
+        let (mut w, q) = frictionless_at_rest();
+        let k_r = 3.0e7;
+        let touch = flange_touch(&mut w, &q);
+        w.set_rail_lateral_stiffness(k_r).unwrap();
+        let y = touch + 0.5e-3;
+        let wheel = left_wheel(&mut w, &q, y);
+        let load = -wheel.force.y;
+        assert!(wheel.contact_angle > 0.35, "{}", wheel.contact_angle);
+        assert!(load > 2e4, "flange load {load} N");
+        assert!(
+            (k_r * wheel.rail_y - load).abs() < 1e-5,
+            "k_r y_r = {} N vs Q = {load} N",
+            k_r * wheel.rail_y
+        );
+        // Central differences with a 2 micrometre step (the contact search's jitter there,
+        // below 0.3 N, is 2.5e-3 of the 120 N difference on the flexible rail).
+        let h = 2e-6;
+        let flexible = (left_wheel(&mut w, &q, y - h).force.y
+            - left_wheel(&mut w, &q, y + h).force.y)
+            / (2.0 * h);
+        w.set_rail_lateral_stiffness(0.0).unwrap();
+        let u = y - wheel.rail_y;
+        let rigid_at_u = left_wheel(&mut w, &q, u);
+        assert!(
+            (rigid_at_u.force.y - wheel.force.y).abs() < 1e-3,
+            "the rigid contact at u carries the same load"
+        );
+        let k_c = (left_wheel(&mut w, &q, u - h).force.y - left_wheel(&mut w, &q, u + h).force.y)
+            / (2.0 * h);
+        let series = 1.0 / (1.0 / k_c + 1.0 / k_r);
+        assert!(k_c > 3.0 * k_r, "flange contact stiffness {k_c} N/m");
+        assert!(
+            (flexible / series - 1.0).abs() < 0.01,
+            "dQ/dy {flexible} N/m vs series {series} N/m (k_c {k_c} N/m)"
+        );
+    }
+
+    #[test]
+    fn flexible_rail_force_has_no_jump_through_flange_contact() {
+        // Sweep the wheelset from the centre to 0.8 mm past its rigid-rail flange touch (on the
+        // flexible rail: tread, two-point contact, flange root up to ~38 kN) in 2 micrometre
+        // steps, through the whole residual. On the flexible rail F_y = -k_r y_r with
+        // dy_r/dy = k_c / (k_c + k_r) in [0, 1], so no step can change F_y by more than k_r dy
+        // (plus the contact search's noise); the rigid rail's flange does (k_c ~ 1e9 N/m), so
+        // the same bound fails there: the check can fail. Beyond ~45 kN on a held wheelset the
+        // contact search itself jumps by up to ~300 N between poses a picometre apart (seen on
+        // the rigid rail at the same wheel-to-rail offset), and the flexible rail inherits
+        // those jumps: docs/wagon.md.
+        let (mut w, q) = frictionless_at_rest();
+        let k_r = 3.0e7;
+        let touch = flange_touch(&mut w, &q);
+        let dy = 2e-6;
+        let steps = ((touch + 0.8e-3) / dy) as usize;
+        let sweep = |w: &mut Wagon| {
+            let mut previous: Option<WheelForce> = None;
+            let mut worst_force = 0.0f64;
+            let mut worst_rail = 0.0f64;
+            let mut r = Dofs::zeros();
+            for k in 0..=steps {
+                let mut qk = q;
+                qk[wheelset_dof(0) + Y] = k as f64 * dy;
+                w.residual(0.0, &qk, &Dofs::zeros(), &Dofs::zeros(), &mut r);
+                assert!(r.iter().all(|x| x.is_finite()));
+                let wheel = w.wheel_forces()[0][0];
+                if let Some(p) = previous {
+                    worst_force = worst_force.max((wheel.force.y - p.force.y).abs());
+                    worst_rail = worst_rail.max((wheel.rail_y - p.rail_y).abs());
+                }
+                previous = Some(wheel);
+            }
+            (worst_force, worst_rail, previous.unwrap())
+        };
+        let (rigid_jump, _, _) = sweep(&mut w);
+        w.set_rail_lateral_stiffness(k_r).unwrap();
+        let (flexible_jump, rail_jump, last) = sweep(&mut w);
+        let bound = k_r * dy * (1.0 + 1e-6) + 0.05;
+        assert!(rigid_jump > 10.0 * bound, "rigid step {rigid_jump} N");
+        assert!(
+            flexible_jump <= bound,
+            "flexible step {flexible_jump} N > {bound} N"
+        );
+        assert!(rail_jump <= dy * (1.0 + 1e-6) + 1e-12, "{rail_jump} m");
+        // And the end of the sweep is on the flange, the rail pushed outwards.
+        assert!(last.contact_angle > 0.35 && last.rail_y > 1e-3, "{last:?}");
+    }
+
+    #[test]
+    fn rail_lateral_stiffness_rejects_negative_and_non_finite() {
+        let mut w = wagon_on(0, RailIrregularity::Similar, 40.0);
+        for bad in [-1.0, f64::NAN, f64::INFINITY] {
+            let e = w.set_rail_lateral_stiffness(bad).unwrap_err();
+            assert!(
+                matches!(e, WagonError::RailStiffness(k) if k.to_bits() == bad.to_bits()),
+                "{e:?}"
+            );
+            assert!(e.to_string().contains("rail lateral stiffness"), "{e}");
+        }
+        assert_eq!(w.rail_lateral_stiffness(), 0.0);
+        w.set_rail_lateral_stiffness(3e7).unwrap();
+        assert_eq!(w.rail_lateral_stiffness(), 3e7);
+    }
+
     #[test]
     fn set_connections_rejects_negative_damping_and_zero_stiffness() {
         // The error names the constant and carries its value.
