@@ -1770,6 +1770,65 @@ mod tests {
     }
 
     #[test]
+    fn potential_energy_gradient_includes_the_rail_springs() {
+        // As above on flexible rails (k_r = 3e7 N/m) with wheelset 1 held 3 mm left on its
+        // tread (where 2/5 K_h delta^2.5 is a potential: the contact point stays on the
+        // profiles' straight parts). The potential is min over y_r of (Hertz + 1/2 k_r y_r^2)
+        // per wheel, whose gradient is the contact force at the solved y_r (the envelope
+        // theorem): dV/dq must match the residual at rest. The rail springs' own share,
+        // d(1/2 k_r y_r^2)/dz of about -260 N on the wheelset's z, is far above the
+        // tolerance, so leaving them out fails the check.
+        let mut w = wagon_on(0, RailIrregularity::Similar, 40.0);
+        let (mut q, _, _) = w.static_equilibrium().unwrap();
+        w.friction_coefficient = 0.0;
+        w.contact_damping = 0.0;
+        w.set_connections(Connections {
+            centre_plate_damping: 0.0,
+            draft_gear_damping: 0.0,
+            ..Connections::default()
+        })
+        .unwrap();
+        let k_r = 3e7;
+        w.set_rail_lateral_stiffness(k_r).unwrap();
+        q[wheelset_dof(0) + Y] = 3e-3;
+        let v = Dofs::zeros();
+        let mut r = Dofs::zeros();
+        w.residual(0.0, &q, &v, &Dofs::zeros(), &mut r);
+        let rail_y = |w: &mut Wagon, q: &Dofs| {
+            let mut scratch = Dofs::zeros();
+            w.residual(0.0, q, &v, &Dofs::zeros(), &mut scratch);
+            w.wheel_forces()[0][0].rail_y
+        };
+        assert!(rail_y(&mut w, &q) > 1e-5);
+        for dof in [
+            wheelset_dof(0) + Y,
+            wheelset_dof(0) + Z,
+            wheelset_dof(0) + ROLL,
+            frame_dof(0) + Y,
+        ] {
+            let h = 1e-7;
+            let (mut qp, mut qm) = (q, q);
+            qp[dof] += h;
+            qm[dof] -= h;
+            let dv = (w.potential_energy(0.0, &qp).total() - w.potential_energy(0.0, &qm).total())
+                / (2.0 * h);
+            let tolerance = 1e-3 * (1.0 + r[dof].abs()) + 0.5;
+            assert!(
+                (dv - r[dof]).abs() < tolerance,
+                "{:?}: dV/dq {dv} vs residual {}",
+                dof_name(dof),
+                r[dof]
+            );
+            if dof == wheelset_dof(0) + Z {
+                let springs =
+                    0.5 * k_r * (rail_y(&mut w, &qp).powi(2) - rail_y(&mut w, &qm).powi(2))
+                        / (2.0 * h);
+                assert!(springs.abs() > 10.0 * tolerance, "{springs} N");
+            }
+        }
+    }
+
+    #[test]
     fn static_equilibrium_carries_p0_on_every_wheel_at_rest() {
         // Issue 5: each wheel carries P0 = total mass g / 8 within 0.5 % (Table 3 masses,
         // 26,980 kg: P0 = 33.08 kN), and the wagon starts at rest (accelerations < 1e-3).
