@@ -36,6 +36,9 @@ struct Peaks {
     /// Largest |rail_y| of any wheel, m.
     max_rail_y: f64,
     tripped: Vec<&'static str>,
+    /// Sperling lateral index and the largest |body.ay|, m/s^2 (the car body's ride).
+    sperling_y: f64,
+    max_body_ay: f64,
     t_end: f64,
     derailed: bool,
 }
@@ -66,6 +69,8 @@ fn run(parameters: &Parameters, seconds: f64) -> Peaks {
     p.max_qp = o.max_qp;
     p.max_sum_qp = o.max_sum_qp;
     p.max_unloading = o.max_unloading;
+    p.sperling_y = o.sperling_y;
+    p.max_body_ay = o.max_body_ay;
     p.t_end = s.time();
     const NAMES: [&str; 6] = [
         "nadal",
@@ -240,29 +245,65 @@ fn rail_lateral_stiffness_out_of_range_is_refused_by_name() {
 #[test]
 #[ignore = "study figures of docs/wagon.md: about a minute in release"]
 fn flexibility_study() {
-    for (speed, length) in [(40.0, 200.0), (80.0, 200.0), (100.0, 200.0), (40.0, 500.0)] {
+    for (speed, length, seed) in [
+        (40.0, 200.0, 1),
+        (80.0, 200.0, 1),
+        (100.0, 200.0, 1),
+        (40.0, 500.0, 1),
+        (40.0, 200.0, 2),
+        (80.0, 200.0, 2),
+    ] {
         for k in [0.0, RAIL_STIFFNESS] {
             let parameters = Parameters {
                 speed,
+                seed,
                 rail_lateral_stiffness: k,
                 ..Parameters::default()
             };
             let t0 = std::time::Instant::now();
             let p = run(&parameters, length / speed);
             println!(
-                "grade 1 dissimilar {speed} m/s {length} m k_r {k:.1e}: max Q/P {:.3} max sum Q/P {:.3} \
-                 max dP/P0 {:.3} max Q {:.0} N at {:.4} s, max |rail_y| {:.2} mm, tripped {:?}, \
-                 t_end {:.3} s{} ({:.1} s)",
+                "grade 1 dissimilar seed {seed} {speed} m/s {length} m k_r {k:.1e}: max Q/P {:.3} \
+                 max sum Q/P {:.3} max dP/P0 {:.3} max Q {:.0} N at {:.4} s, max |rail_y| {:.2} mm, \
+                 Wz_y {:.2}, max |ay| {:.2} m/s2, tripped {:?}, t_end {:.3} s{} ({:.1} s)",
                 p.max_qp,
                 p.max_sum_qp,
                 p.max_unloading,
                 p.max_q,
                 p.t_max_q,
                 p.max_rail_y * 1e3,
+                p.sperling_y,
+                p.max_body_ay,
                 p.tripped,
                 p.t_end,
                 if p.derailed { " DERAILED" } else { "" },
                 t0.elapsed().as_secs_f64()
+            );
+        }
+    }
+}
+
+#[test]
+#[ignore = "sensitivity figures of docs/wagon.md: about a minute in release"]
+fn flexibility_sensitivity() {
+    for speed in [80.0, 100.0] {
+        for k in [1e7, 1e8, 3e8, 1e9] {
+            let parameters = Parameters {
+                speed,
+                rail_lateral_stiffness: k,
+                ..Parameters::default()
+            };
+            let p = run(&parameters, 200.0 / speed);
+            println!(
+                "grade 1 dissimilar seed 1 {speed} m/s 200 m k_r {k:.1e}: max Q/P {:.3} max sum Q/P \
+                 {:.3} max dP/P0 {:.3} max Q {:.0} N, max |rail_y| {:.2} mm, tripped {:?}{}",
+                p.max_qp,
+                p.max_sum_qp,
+                p.max_unloading,
+                p.max_q,
+                p.max_rail_y * 1e3,
+                p.tripped,
+                if p.derailed { " DERAILED" } else { "" },
             );
         }
     }
