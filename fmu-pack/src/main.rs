@@ -13,6 +13,8 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
 
+mod documentation;
+
 use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, ZipWriter};
 
@@ -87,7 +89,13 @@ fn pack(root: &Path, profile: &str) -> Result<PathBuf, String> {
         let base = root.join(dir);
         let files = files_below(&base).map_err(|e| format!("{}: {e}", base.display()))?;
         for rel in files {
-            let data = fs::read(base.join(&rel)).map_err(|e| format!("{}: {e}", rel.display()))?;
+            let mut data =
+                fs::read(base.join(&rel)).map_err(|e| format!("{}: {e}", rel.display()))?;
+            if dir == "documentation" && rel == Path::new("index.html") {
+                // The variable tables come from the variable table, like the XML.
+                let template = String::from_utf8(data).map_err(|e| format!("index.html: {e}"))?;
+                data = documentation::page(&template)?.into_bytes();
+            }
             add(&format!("{dir}/{}", rel.to_string_lossy()), &data)?;
         }
     }
