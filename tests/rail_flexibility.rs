@@ -103,8 +103,11 @@ fn state_hash(s: &Simulation) -> u64 {
 fn zero_rail_stiffness_is_the_rigid_model_bit_for_bit() {
     // The expected bits were printed by the rigid model before the flexibility existed
     // (commit 657060b, same program: default parameters, grade 1, dissimilar, 40 m/s, one
-    // 0.7 s communication step; the default internal step 1e-4 s). k_r = 0 must take the
-    // rigid code path and reproduce them exactly, with every rail_y output 0.
+    // 0.7 s communication step; the default internal step 1e-4 s), and re-recorded once when
+    // the rail curvature became interpolated between its table nodes (contact.rs, a deliberate
+    // change of the rigid model: its nearest-node steps moved K_h by kN on the flange root).
+    // k_r = 0 must take the rigid code path and reproduce them exactly, with every rail_y
+    // output 0; any other change of these bits changes the default model and must be meant.
     let parameters = Parameters {
         rail_lateral_stiffness: 0.0,
         ..Parameters::default()
@@ -113,10 +116,10 @@ fn zero_rail_stiffness_is_the_rigid_model_bit_for_bit() {
     let mut s = Simulation::new(&parameters, &resources()).expect("simulation");
     assert_eq!(s.do_step(0.7), Ok(StepOutcome::Continue));
     let o = s.outputs();
-    assert_eq!(state_hash(&s), 0x3339_1e86_3657_3a07, "q, v bits");
-    assert_eq!(o.wheel[0][0].normal.to_bits(), 0x40df_abc8_e8c4_ae71);
-    assert_eq!(o.max_qp.to_bits(), 0x3f86_06fa_4252_820a);
-    assert_eq!(o.wheelset_y[0].to_bits(), 0x3f74_5397_cf00_3aed);
+    assert_eq!(state_hash(&s), 0xfb65_cfb0_12ed_a65f, "q, v bits");
+    assert_eq!(o.wheel[0][0].normal.to_bits(), 0x40df_a869_a4e0_6784);
+    assert_eq!(o.max_qp.to_bits(), 0x3f86_0d3d_5574_a4af);
+    assert_eq!(o.wheelset_y[0].to_bits(), 0x3f74_539d_3853_d79a);
     assert!(o.wheel.iter().flatten().all(|w| w.rail_y == 0.0));
     assert_eq!(s.wagon().rail_solve_evaluations(), 0);
 }
@@ -150,16 +153,16 @@ fn flange_impact(rail_lateral_stiffness: f64, v0: f64) -> (f64, f64, f64) {
     let (mut q, mut v, _) = w.static_equilibrium().expect("equilibrium");
     q[wheelset_dof(0) + 1] = 5.5e-3;
     v[wheelset_dof(0) + 1] = v0;
+    // The FMU's Newmark settings (simulation.rs): 1 N, 1e-10 m, up to 3 halvings.
     let settings = NewmarkSettings {
         residual_tolerance: 1.0,
         displacement_tolerance: 1e-10,
-        max_halvings: 0,
         ..NewmarkSettings::default()
     };
     let mut nm = Newmark::<N_DOF>::new(settings, &mut w, 0.0, &q, &v).expect("newmark");
     let (mut peak, mut angle, mut rail) = (0.0f64, 0.0f64, 0.0f64);
     for k in 1..=1000 {
-        nm.step_with_halving(&mut w, k as f64 * 1e-4, 0)
+        nm.step_with_halving(&mut w, k as f64 * 1e-4, settings.max_halvings)
             .unwrap_or_else(|e| panic!("k_r {rail_lateral_stiffness}: step {k}: {e}"));
         let left = w.wheel_forces()[0][0];
         peak = peak.max(-left.force.y);
@@ -174,7 +177,8 @@ fn flexible_rail_converges_and_softens_a_flange_impact() {
     // A wheelset thrown at its flange at 0.5 m/s: on the rigid rail the impact meets the
     // ~1e9 N/m flange contact; with k_r = 3e7 N/m in series the contact is some 30 times
     // softer, so for the same kinetic energy the peak force falls (for a linear spring by
-    // sqrt(k_series / k_c)). Every step converges without halving; the rail moves outwards.
+    // sqrt(k_series / k_c)). Every step converges with the FMU's settings (up to 3 halvings);
+    // the rail moves outwards.
     let v0 = 0.5;
     let (rigid, rigid_angle, rigid_rail) = flange_impact(0.0, v0);
     let (flexible, flexible_angle, flexible_rail) = flange_impact(RAIL_STIFFNESS, v0);

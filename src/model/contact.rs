@@ -597,9 +597,15 @@ impl RailTable {
         }
     }
 
+    /// The (averaged) rail curvature at `u`, 1/m, interpolated linearly between the nodes: the
+    /// nearest node's value stepped every 0.05 mm, and on the conformal flange root, where the
+    /// lateral relative curvature is a small difference, each step moved K_h by up to 300 N in
+    /// a picometre of wheelset motion (seen by the rail-flexibility continuity test).
     fn curvature_at(&self, u: f64) -> f64 {
-        let x = ((u - self.u0) / self.du).clamp(0.0, (self.z.len() - 1) as f64);
-        self.curvature[(x + 0.5) as usize]
+        let x = ((u - self.u0) * self.inv_du).clamp(0.0, (self.z.len() - 1) as f64 - 1e-9);
+        let i = x as usize;
+        let t = x - i as f64;
+        self.curvature[i] + t * (self.curvature[i + 1] - self.curvature[i])
     }
 }
 
