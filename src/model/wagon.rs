@@ -1737,11 +1737,16 @@ mod tests {
     #[test]
     fn potential_energy_gradient_includes_the_rail_springs() {
         // As above on flexible rails (k_r = 3e7 N/m) with wheelset 1 held 3 mm left on its
-        // tread (where 2/5 K_h delta^2.5 is a potential: the contact point stays on the
-        // profiles' straight parts). The potential is min over y_r of (Hertz + 1/2 k_r y_r^2)
-        // per wheel, whose gradient is the contact force at the solved y_r (the envelope
-        // theorem): dV/dq must match the residual at rest. The rail springs' own share,
-        // d(1/2 k_r y_r^2)/dz of about -260 N on the wheelset's z, is far above the
+        // tread. The potential is min over y_r of (Hertz + 1/2 k_r y_r^2) per wheel, whose
+        // gradient is the contact force at the solved y_r (the envelope theorem). Hertz's
+        // 2/5 K_h delta^2.5 is itself a potential only where K_h is constant, and at 1:20 the
+        // tread contacts sit at the field-side R300/R80 joint of the rail, where its averaged
+        // curvature, and so K_h, changes with the contact position (2/5 delta^2.5 dK_h/dq): on
+        // the rigid rail that leaves 0.03 N here, but the rail's solved shift y_r moves the
+        // contact along that joint too, which the envelope argument does not see: 12.4 N of
+        // 8,837 N on the wheelset's z (0.14 %). Hence the check, on dV/dq minus the residual,
+        // flexible minus rigid, is to 2e-3 of the residual. The rail springs' own share,
+        // d(1/2 k_r y_r^2)/dz of about -260 N on the wheelset's z, is more than ten times the
         // tolerance, so leaving them out fails the check.
         let mut w = wagon_on(0, RailIrregularity::Similar, 40.0);
         let (mut q, _, _) = w.static_equilibrium().unwrap();
@@ -1754,16 +1759,26 @@ mod tests {
         })
         .unwrap();
         let k_r = 3e7;
-        w.set_rail_lateral_stiffness(k_r).unwrap();
         q[wheelset_dof(0) + Y] = 3e-3;
         let v = Dofs::zeros();
-        let mut r = Dofs::zeros();
-        w.residual(0.0, &q, &v, &Dofs::zeros(), &mut r);
         let rail_y = |w: &mut Wagon, q: &Dofs| {
             let mut scratch = Dofs::zeros();
             w.residual(0.0, q, &v, &Dofs::zeros(), &mut scratch);
             w.wheel_forces()[0][0].rail_y
         };
+        // dV/dq - residual at q for the coordinate `dof`, and the residual.
+        let mismatch = |w: &mut Wagon, dof: usize| {
+            let mut r = Dofs::zeros();
+            w.residual(0.0, &q, &v, &Dofs::zeros(), &mut r);
+            let h = 1e-7;
+            let (mut qp, mut qm) = (q, q);
+            qp[dof] += h;
+            qm[dof] -= h;
+            let dv = (w.potential_energy(0.0, &qp).total() - w.potential_energy(0.0, &qm).total())
+                / (2.0 * h);
+            (dv - r[dof], r[dof])
+        };
+        w.set_rail_lateral_stiffness(k_r).unwrap();
         assert!(rail_y(&mut w, &q) > 1e-5);
         for dof in [
             wheelset_dof(0) + Y,
@@ -1771,20 +1786,25 @@ mod tests {
             wheelset_dof(0) + ROLL,
             frame_dof(0) + Y,
         ] {
-            let h = 1e-7;
-            let (mut qp, mut qm) = (q, q);
-            qp[dof] += h;
-            qm[dof] -= h;
-            let dv = (w.potential_energy(0.0, &qp).total() - w.potential_energy(0.0, &qm).total())
-                / (2.0 * h);
-            let tolerance = 1e-3 * (1.0 + r[dof].abs()) + 0.5;
+            w.set_rail_lateral_stiffness(0.0).unwrap();
+            let (rigid, _) = mismatch(&mut w, dof);
+            w.set_rail_lateral_stiffness(k_r).unwrap();
+            let (flexible, r) = mismatch(&mut w, dof);
+            let tolerance = 2e-3 * (1.0 + r.abs()) + 0.5;
+            println!(
+                "{:?}: flexible {flexible:.3} N, rigid {rigid:.3} N, residual {r:.1} N",
+                dof_name(dof)
+            );
             assert!(
-                (dv - r[dof]).abs() < tolerance,
-                "{:?}: dV/dq {dv} vs residual {}",
-                dof_name(dof),
-                r[dof]
+                (flexible - rigid).abs() < tolerance,
+                "{:?}: dV/dq - residual {flexible} N flexible, {rigid} N rigid",
+                dof_name(dof)
             );
             if dof == wheelset_dof(0) + Z {
+                let h = 1e-7;
+                let (mut qp, mut qm) = (q, q);
+                qp[dof] += h;
+                qm[dof] -= h;
                 let springs =
                     0.5 * k_r * (rail_y(&mut w, &qp).powi(2) - rail_y(&mut w, &qm).powi(2))
                         / (2.0 * h);
