@@ -256,7 +256,7 @@ fn run_benchmark(dir: &Path, model: NormalModel) {
 #[test]
 fn manchester_a22_normal_contact_hertz() {
     // Measured: worst asserted errors approach 9.3 % (case 1, two-point tread contact of the
-    // centred wheelset), contact angle 1.1 %, peak pressure 10.7 % (right case 5.0 mm, the
+    // centred wheelset), contact angle 1.1 %, peak pressure 10.6 % (right case 5.0 mm, the
     // jump to the flange root); right case 13, once 24 % off, is 0.3 %.
     let Some(dir) = data_dir() else { return };
     run_benchmark(&dir, NormalModel::Hertz);
@@ -264,7 +264,7 @@ fn manchester_a22_normal_contact_hertz() {
 
 #[test]
 fn manchester_a22_normal_contact_semi_hertzian() {
-    // Measured: approach 11.0 % (right case 11), angle 1.1 %, peak pressure 8.3 % (right case
+    // Measured: approach 11.0 % (right case 11), angle 1.1 %, peak pressure 8.2 % (right case
     // 2, 0.5 mm: CONTACT's patch spans the tread and the flange root; our centre of pressure,
     // 1.3 mm away, is asserted, where Hertz's deepest point, 2.5 mm away, is not).
     let Some(dir) = data_dir() else { return };
