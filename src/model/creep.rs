@@ -1079,6 +1079,50 @@ mod tests {
     }
 
     #[test]
+    fn kalker_table_approaches_its_asymptotes_for_a_thin_patch() {
+        // An independent check of the C33 transcription (one public copy, issue 4): Kalker's
+        // closed-form limits for a patch short in the rolling direction, g = a/b -> 0
+        // (Kalker 1967, also in Kalker 1990 sect. 3): C11 = pi^2 / (4 (1 - nu)),
+        // C22 = pi^2 / 4, C23 = pi sqrt(g) / (3 (1 - nu)) (1 + nu (Lambda / 2 + ln 4 - 5)),
+        // C33 = pi^2 / (16 (1 - nu) g), Lambda = ln(16 / g^2). At the table's first node
+        // g = 0.1 the tabulated values lie within 3 % (C11, C22), 7 % (C23) and 6 % (C33) of
+        // them (measured: C33 +4.0 / +0.7 / -5.2 % at nu = 0 / 0.25 / 0.5), and the
+        // differences shrink from g = 0.2 to 0.1 as an asymptote's should.
+        let pi2 = std::f64::consts::PI.powi(2);
+        let limit = |g: f64, nu: f64| {
+            let lambda = (16.0 / (g * g)).ln();
+            [
+                pi2 / (4.0 * (1.0 - nu)),
+                pi2 / 4.0,
+                std::f64::consts::PI * g.sqrt() / (3.0 * (1.0 - nu))
+                    * (1.0 + nu * (0.5 * lambda + 4f64.ln() - 5.0)),
+                pi2 / (16.0 * (1.0 - nu) * g),
+            ]
+        };
+        let deviation = |g: f64, nu: f64| {
+            let c = kalker_coefficients(g, nu);
+            let got = [c.c11, c.c22, c.c23, c.c33];
+            let want = limit(g, nu);
+            [0, 1, 2, 3].map(|k| (got[k] / want[k] - 1.0).abs())
+        };
+        for nu in [0.0, 0.25, 0.5] {
+            let near = deviation(0.1, nu);
+            let far = deviation(0.2, nu);
+            println!(
+                "nu {nu}: |table / asymptote - 1| at g = 0.1: {near:.3?}, at g = 0.2: {far:.3?}"
+            );
+            for (k, bound) in [(0, 0.03), (1, 0.03), (2, 0.07), (3, 0.06)] {
+                assert!(near[k] < bound, "nu {nu} C{k}: {near:?}");
+            }
+            // C33 and C23 converge towards their limits as g falls.
+            assert!(
+                near[3] < far[3] && near[2] < far[2],
+                "nu {nu}: {near:?} vs {far:?}"
+            );
+        }
+    }
+
+    #[test]
     fn kalker_spot_values_from_the_published_table() {
         // Expected: Kalker (1990) Table E.3, typed independently of the constant arrays:
         // circle, nu = 0.25: C11 4.12, C22 3.67, C23 1.47, C33 1.19;
