@@ -5,7 +5,8 @@
 //! mean Q/P, max body accelerations, Sperling indices and every latched verdict with its first
 //! trip time.
 //!
-//! `cargo run --example study -- <worker> <workers> [seed] [speeds,comma,separated] [fade_in_m]`
+//! `cargo run --example study -- <worker> <workers> [seed] [speeds,comma,separated] [fade_in_m] [rail_lateral_stiffness]`
+//! (`-` for a default; rail_lateral_stiffness in N/m, 0 = the paper's rigid rail)
 //!
 //! `cargo run --example study -- trace <speed> <grade> <irregularity> <wheelset> <side> <t0> <t1>`
 //! prints one line per internal step in [t0, t1] s for one wheel: normal force, P, Q, Q/P,
@@ -50,8 +51,10 @@ fn main() {
         .get(4)
         .map(|s| s.split(',').filter_map(|v| v.parse().ok()).collect())
         .unwrap_or_else(|| vec![5.0, 20.0, 40.0, 80.0, 100.0]);
-    // Fade-in of the irregularity, m (default: the model's 5 m).
+    // Fade-in of the irregularity, m (default: the model's).
     let fade_in: Option<f64> = args.get(5).and_then(|s| s.parse().ok());
+    // Lateral rail stiffness per wheel, N/m (default: the model's rigid rail).
+    let rail_stiffness: Option<f64> = args.get(6).and_then(|s| s.parse().ok());
     let resources = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("resources");
 
     // Runs ordered longest first (low speeds run longest), so two workers finish together.
@@ -79,7 +82,15 @@ fn main() {
         if i % workers != worker {
             continue;
         }
-        let line = run(speed, grade, irregularity, seed, fade_in, &resources);
+        let line = run(
+            speed,
+            grade,
+            irregularity,
+            seed,
+            fade_in,
+            rail_stiffness,
+            &resources,
+        );
         println!("{line}");
         let _ = std::io::stdout().flush();
     }
@@ -92,6 +103,7 @@ fn run(
     irregularity: i32,
     seed: i32,
     fade_in: Option<f64>,
+    rail_stiffness: Option<f64>,
     resources: &std::path::Path,
 ) -> String {
     let defaults = Parameters::default();
@@ -101,6 +113,7 @@ fn run(
         rail_irregularity: irregularity,
         seed,
         fade_in_length: fade_in.unwrap_or(defaults.fade_in_length),
+        rail_lateral_stiffness: rail_stiffness.unwrap_or(defaults.rail_lateral_stiffness),
         ..defaults
     };
     let wall = Instant::now();
