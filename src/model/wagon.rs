@@ -1689,15 +1689,11 @@ mod tests {
         assert_eq!(w.connections(), Connections::default());
     }
 
-    #[test]
-    fn potential_energy_gradient_is_the_static_generalised_force() {
-        // At rest (v = 0, a = 0) the residual is -Q(q), the applied generalised forces; for the
-        // conservative parts Q = -dV/dq. With zero dampings the residual at rest, minus the
-        // creep forces (zero at rest with mu = 0), is dV/dq: central differences of
-        // potential_energy against the residual on the car body, bolster, frame and wheelset
-        // vertical and lateral coordinates, 1 mm off the equilibrium.
+    /// The wagon on ideal track at its static equilibrium (40 m/s, mu = 0.5), then made
+    /// conservative: no friction, no contact damping, no centre plate or draft gear damping.
+    fn conservative_at_rest() -> (Wagon, Dofs) {
         let mut w = wagon_on(0, RailIrregularity::Similar, 40.0);
-        let (mut q, _, _) = w.static_equilibrium().unwrap();
+        let (q, _, _) = w.static_equilibrium().unwrap();
         w.friction_coefficient = 0.0;
         w.contact_damping = 0.0;
         w.set_connections(Connections {
@@ -1706,6 +1702,17 @@ mod tests {
             ..Connections::default()
         })
         .unwrap();
+        (w, q)
+    }
+
+    #[test]
+    fn potential_energy_gradient_is_the_static_generalised_force() {
+        // At rest (v = 0, a = 0) the residual is -Q(q), the applied generalised forces; for the
+        // conservative parts Q = -dV/dq. With zero dampings the residual at rest, minus the
+        // creep forces (zero at rest with mu = 0), is dV/dq: central differences of
+        // potential_energy against the residual on the car body, bolster, frame and wheelset
+        // vertical and lateral coordinates, 1 mm off the equilibrium.
+        let (mut w, mut q) = conservative_at_rest();
         q[CAR_BODY_DOF + Z] += 1e-3;
         q[frame_dof(0) + Y] += 1e-3;
         let v = Dofs::zeros();
@@ -1748,16 +1755,7 @@ mod tests {
         // flexible minus rigid, is to 2e-3 of the residual. The rail springs' own share,
         // d(1/2 k_r y_r^2)/dz of about -260 N on the wheelset's z, is more than ten times the
         // tolerance, so leaving them out fails the check.
-        let mut w = wagon_on(0, RailIrregularity::Similar, 40.0);
-        let (mut q, _, _) = w.static_equilibrium().unwrap();
-        w.friction_coefficient = 0.0;
-        w.contact_damping = 0.0;
-        w.set_connections(Connections {
-            centre_plate_damping: 0.0,
-            draft_gear_damping: 0.0,
-            ..Connections::default()
-        })
-        .unwrap();
+        let (mut w, mut q) = conservative_at_rest();
         let k_r = 3e7;
         q[wheelset_dof(0) + Y] = 3e-3;
         let v = Dofs::zeros();
