@@ -431,35 +431,10 @@ struct WheelTable {
 }
 
 impl WheelTable {
-    /// Radius, dr/ds and profile curvature at continuous `s` (m): cubic Hermite on the
-    /// samples' radius and slope (exact to O(ds^4)), curvature linear.
-    #[inline]
-    fn at(&self, s: f64) -> (f64, f64, f64) {
-        let n = self.radius.len();
-        let x = ((s - self.s0) / self.ds).clamp(0.0, (n - 1) as f64 - 1e-9);
-        let i = x as usize;
-        let t = x - i as f64;
-        let h = self.ds;
-        let (p0, p1) = (self.radius[i], self.radius[i + 1]);
-        let (m0, m1) = (self.radius_slope[i] * h, self.radius_slope[i + 1] * h);
-        let t2 = t * t;
-        let t3 = t2 * t;
-        let r = (2.0 * t3 - 3.0 * t2 + 1.0) * p0
-            + (t3 - 2.0 * t2 + t) * m0
-            + (-2.0 * t3 + 3.0 * t2) * p1
-            + (t3 - t2) * m1;
-        let dr = ((6.0 * t2 - 6.0 * t) * p0
-            + (3.0 * t2 - 4.0 * t + 1.0) * m0
-            + (-6.0 * t2 + 6.0 * t) * p1
-            + (3.0 * t2 - 2.0 * t) * m1)
-            / h;
-        let k = self.curvature[i] + t * (self.curvature[i + 1] - self.curvature[i]);
-        (r, dr, k)
-    }
-
-    /// Radius, dr/ds and d2r/ds2 of the Hermite wheel at `s`.
-    #[inline]
-    fn at2(&self, s: f64) -> (f64, f64, f64) {
+    /// Cubic Hermite on the samples' radius and slope at continuous `s` (m): the sample
+    /// index and fraction, and r, dr/ds, d2r/ds2 (exact to O(ds^4) in r).
+    #[inline(always)]
+    fn hermite(&self, s: f64) -> (usize, f64, f64, f64, f64) {
         let n = self.radius.len();
         let x = ((s - self.s0) / self.ds).clamp(0.0, (n - 1) as f64 - 1e-9);
         let i = x as usize;
@@ -483,6 +458,22 @@ impl WheelTable {
             + (-12.0 * t + 6.0) * p1
             + (6.0 * t - 2.0) * m1)
             / (h * h);
+        (i, t, r, dr, d2r)
+    }
+
+    /// Radius, dr/ds and profile curvature at continuous `s` (m): the Hermite radius and
+    /// slope, curvature linear between the samples.
+    #[inline]
+    fn at(&self, s: f64) -> (f64, f64, f64) {
+        let (i, t, r, dr, _) = self.hermite(s);
+        let k = self.curvature[i] + t * (self.curvature[i + 1] - self.curvature[i]);
+        (r, dr, k)
+    }
+
+    /// Radius, dr/ds and d2r/ds2 of the Hermite wheel at `s`.
+    #[inline]
+    fn at2(&self, s: f64) -> (f64, f64, f64) {
+        let (_, _, r, dr, d2r) = self.hermite(s);
         (r, dr, d2r)
     }
 }
