@@ -1460,15 +1460,20 @@ mod tests {
     use crate::model::track::{RailIrregularity, TrackSpec};
 
     pub(crate) fn wagon_on(grade: u8, irregularity: RailIrregularity, speed: f64) -> Wagon {
+        wagon_with(&TrackSpec::synthetic(grade, irregularity, 1), speed, 0.3)
+    }
+
+    /// The shipped wagon on S1002 / UIC60 over `spec` at `speed` with friction `mu`.
+    fn wagon_with(spec: &TrackSpec, speed: f64, mu: f64) -> Wagon {
         let vehicle = VehicleParameters::default_passenger_wagon();
         let geometry = ContactGeometry::default();
         let contact =
             WheelRailContact::new(&WheelProfile::s1002(), &RailProfile::uic60(), &geometry)
                 .expect("contact tables");
-        let track = Track::new(&TrackSpec::synthetic(grade, irregularity, 1)).expect("track");
+        let track = Track::new(spec).expect("track");
         let run = RunParameters {
             speed,
-            friction_coefficient: 0.3,
+            friction_coefficient: mu,
             shear_modulus: geometry.young_modulus / (2.0 * (1.0 + geometry.poisson_ratio)),
             poisson_ratio: geometry.poisson_ratio,
         };
@@ -1501,26 +1506,11 @@ mod tests {
     /// A frictionless wagon on ideal track at its static equilibrium (velocities zero): the
     /// wheel-rail force is then the Hertz force alone, a function of the pose.
     fn frictionless_at_rest() -> (Wagon, Dofs) {
-        let vehicle = VehicleParameters::default_passenger_wagon();
-        let geometry = ContactGeometry::default();
-        let contact =
-            WheelRailContact::new(&WheelProfile::s1002(), &RailProfile::uic60(), &geometry)
-                .unwrap();
-        let track = Track::new(&TrackSpec::synthetic(0, RailIrregularity::Similar, 1)).unwrap();
-        let run = RunParameters {
-            speed: 40.0,
-            friction_coefficient: 0.0,
-            shear_modulus: geometry.young_modulus / (2.0 * (1.0 + geometry.poisson_ratio)),
-            poisson_ratio: geometry.poisson_ratio,
-        };
-        let mut w = Wagon::new(
-            &vehicle,
-            &run,
-            Arc::new(track),
-            Arc::new(contact),
-            CreepSolver::default(),
-        )
-        .unwrap();
+        let mut w = wagon_with(
+            &TrackSpec::synthetic(0, RailIrregularity::Similar, 1),
+            40.0,
+            0.0,
+        );
         let (q, _, _) = w.static_equilibrium().unwrap();
         (w, q)
     }
@@ -1839,26 +1829,11 @@ mod tests {
     fn static_equilibrium_without_friction() {
         // mu = 0 is a legal FMU parameter: without creep the spin rates are free (their
         // equations vanish), and the equilibrium must still be found with P0 on every wheel.
-        let vehicle = VehicleParameters::default_passenger_wagon();
-        let geometry = ContactGeometry::default();
-        let contact =
-            WheelRailContact::new(&WheelProfile::s1002(), &RailProfile::uic60(), &geometry)
-                .unwrap();
-        let track = Track::new(&TrackSpec::synthetic(0, RailIrregularity::Similar, 1)).unwrap();
-        let run = RunParameters {
-            speed: 40.0,
-            friction_coefficient: 0.0,
-            shear_modulus: geometry.young_modulus / (2.0 * (1.0 + geometry.poisson_ratio)),
-            poisson_ratio: geometry.poisson_ratio,
-        };
-        let mut w = Wagon::new(
-            &vehicle,
-            &run,
-            Arc::new(track),
-            Arc::new(contact),
-            CreepSolver::default(),
-        )
-        .unwrap();
+        let mut w = wagon_with(
+            &TrackSpec::synthetic(0, RailIrregularity::Similar, 1),
+            40.0,
+            0.0,
+        );
         let (_, _, acceleration) = w.static_equilibrium().expect("equilibrium with mu = 0");
         assert!(acceleration < 1e-3, "{acceleration}");
         let p0 = w.static_wheel_load();
@@ -1879,29 +1854,11 @@ mod tests {
         // the equilibrium failed with "no static equilibrium after 60 Newton iterations". A
         // wagon at speed on sloping rails has no steady state with zero velocities (its wheels
         // must rise at V dr/dx): the error now says so and names the wheel.
-        let vehicle = VehicleParameters::default_passenger_wagon();
-        let geometry = ContactGeometry::default();
-        let contact =
-            WheelRailContact::new(&WheelProfile::s1002(), &RailProfile::uic60(), &geometry)
-                .unwrap();
         let spec = TrackSpec {
             fade_in_length: 0.0,
             ..TrackSpec::synthetic(1, RailIrregularity::Dissimilar, 1)
         };
-        let run = RunParameters {
-            speed: 40.0,
-            friction_coefficient: 0.3,
-            shear_modulus: geometry.young_modulus / (2.0 * (1.0 + geometry.poisson_ratio)),
-            poisson_ratio: geometry.poisson_ratio,
-        };
-        let mut w = Wagon::new(
-            &vehicle,
-            &run,
-            Arc::new(Track::new(&spec).unwrap()),
-            Arc::new(contact),
-            CreepSolver::default(),
-        )
-        .unwrap();
+        let mut w = wagon_with(&spec, 40.0, 0.3);
         let e = w.static_equilibrium().unwrap_err();
         assert!(
             matches!(e, WagonError::UnevenStart { wheelset: 1, .. }),
