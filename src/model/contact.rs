@@ -39,6 +39,7 @@ use nalgebra::Vector3;
 use super::kik_piotrowski::{self, Section, VirtualPenetration, KIK_PIOTROWSKI};
 use super::profile::{ProfileError, RailProfile, Side, WheelProfile};
 
+mod batch;
 mod strips;
 
 /// Everything fixed about a wheel on its rail (Table 3 of the paper unless noted).
@@ -620,8 +621,9 @@ impl RailTable {
     }
 
     /// [`RailTable::height`] and [`RailTable::curvature_at`] at `u` from one location of `u` in
-    /// the table (the strip contact needs both at every strip), bit for bit the same values.
-    #[inline(always)]
+    /// the table, bit for bit the same values (the strip contact's lookup is now
+    /// `batch::Lanes::height_curvature`, tested against this).
+    #[cfg(test)]
     fn height_curvature(&self, u: f64) -> (f64, f64) {
         let x = (u - self.u0) * self.inv_du;
         let last = (self.z.len() - 1) as f64;
@@ -706,6 +708,8 @@ pub struct WheelRailContact {
     normal_model: NormalModel,
     /// The wheel cut into strips for `NormalModel::Strips`.
     strips: strips::StripTable,
+    /// The tables of the batched gap evaluation (`contact/batch.rs`).
+    lanes: batch::Lanes,
 }
 
 /// A sampled local minimum is refined when its parabola estimate is below this, m: the
@@ -908,7 +912,9 @@ impl WheelRailContact {
             range: RangeTable::default(),
             normal_model: NormalModel::Hertz,
             strips: strips::StripTable::default(),
+            lanes: batch::Lanes::default(),
         };
+        c.lanes = batch::Lanes::new(&c.wheel, &c.rail, c.tape_offset);
         c.range = c.build_range_table();
         c.strips = strips::StripTable::new(&c.wheel, c.tape_offset, &c.hertz, c.e_star);
         Ok(c)
@@ -1066,15 +1072,20 @@ impl WheelRailContact {
         while done < count {
             let m = (count - done).min(SCAN_CHUNK);
             let first = i0 + done * stride;
-            for (k, g) in gaps[..m].iter_mut().enumerate() {
-                let i = first + k * stride;
-                let eta = eta0 + i as f64 * w.ds;
-                let (u, z, _) = f.envelope(eta, w.radius[i], w.radius_slope[i]);
-                *g = if w.contactable[i] {
-                    z - self.rail.height_linear(u) - rail_z
-                } else {
-                    f64::INFINITY
-                };
+            if stride == 1 {
+                // The same gaps, evaluated in blocks (contact/batch.rs).
+                self.node_gaps_all(&f, rail_z, first, &mut gaps[..m]);
+            } else {
+                for (k, g) in gaps[..m].iter_mut().enumerate() {
+                    let i = first + k * stride;
+                    let eta = eta0 + i as f64 * w.ds;
+                    let (u, z, _) = f.envelope(eta, w.radius[i], w.radius_slope[i]);
+                    *g = if w.contactable[i] {
+                        z - self.rail.height_linear(u) - rail_z
+                    } else {
+                        f64::INFINITY
+                    };
+                }
             }
             for (k, &g) in gaps[..m].iter().enumerate() {
                 visit(first + k * stride, g);

@@ -37,7 +37,7 @@
 //! contact, 1-1.6x the deepest-point Hertz search (docs/contact.md).
 
 use super::{
-    hertz_stiffness, hertz_with, ContactPatch, Frame, HertzTable, Patches, WheelRailContact,
+    batch, hertz_stiffness, hertz_with, ContactPatch, Frame, HertzTable, Patches, WheelRailContact,
     WheelTable, MAX_PATCHES, MIN_CURVATURE,
 };
 use crate::model::contact::WheelsetPose;
@@ -92,35 +92,32 @@ impl Run {
     }
 }
 
-/// One strip of the wheel profile, with what of it does not depend on the pose.
-#[derive(Debug, Clone, Copy, Default)]
-struct Strip {
-    /// Profile coordinate of the midpoint, m.
-    s: f64,
-    /// Axle coordinate eta = tape offset + s, m.
-    eta: f64,
-    /// Radius, dr/ds, d2r/ds2 of the Hermite wheel at `s`.
-    r: f64,
-    dr: f64,
-    d2r: f64,
-    /// Signed profile curvature of the wheel at `s`, 1/m.
-    kw: f64,
-    /// Rolling relative curvature, the wheel's normal curvature cos(angle) / (2 r), 1/m.
-    a_curv: f64,
-    /// 1 / max(a_curv, MIN_CURVATURE), m.
-    inv_a: f64,
-    /// Length of the strip along s, m.
-    ds: f64,
-}
-
 /// The wheel cut into strips, built once (`WheelRailContact::new`): interval i of the wheel
-/// table (samples i, i + 1) holds `strip[start[i]..start[i + 1]]`.
+/// table (samples i, i + 1) holds strips `start[i]..start[i + 1]`, stored as one array per
+/// quantity (what of a strip does not depend on the pose) so that a block of strips is
+/// evaluated lane by lane (`contact/batch.rs`).
 #[derive(Debug, Clone, Default)]
 pub(super) struct StripTable {
     start: Vec<u32>,
-    strip: Vec<Strip>,
-    /// The line-load coefficient 3/4 K_h sqrt(B) over t = B / A ([`StripTable::coefficient`]).
-    coef: Vec<f64>,
+    /// Profile coordinate of the midpoint, m.
+    s: Vec<f64>,
+    /// Axle coordinate eta = tape offset + s, m.
+    eta: Vec<f64>,
+    /// Radius, dr/ds, d2r/ds2 of the Hermite wheel at `s`.
+    r: Vec<f64>,
+    dr: Vec<f64>,
+    d2r: Vec<f64>,
+    /// Signed profile curvature of the wheel at `s`, 1/m.
+    kw: Vec<f64>,
+    /// Rolling relative curvature, the wheel's normal curvature cos(angle) / (2 r), 1/m.
+    a_curv: Vec<f64>,
+    /// 1 / max(a_curv, MIN_CURVATURE), m.
+    inv_a: Vec<f64>,
+    /// Length of the strip along s, m.
+    ds: Vec<f64>,
+    /// The line-load coefficient 3/4 K_h sqrt(B) over t = B / A ([`StripTable::coefficient`]):
+    /// node k's value and its difference to node k + 1.
+    coef: Vec<[f64; 2]>,
 }
 
 /// Octaves of t = B / A tabulated for the line-load coefficient: 2^-LINE_OCTAVES..2^LINE_OCTAVES.
@@ -142,11 +139,11 @@ impl StripTable {
         let nodes = 2 * LINE_OCTAVES as usize * per_octave + 1;
         let mut t = StripTable {
             start: Vec::with_capacity(n),
-            strip: Vec::new(),
-            coef: Vec::with_capacity(nodes),
+            ..StripTable::default()
         };
         // 3/4 K_h(A, B) sqrt(B) is of degree 0 in the curvatures: a function of B / A alone,
         // tabulated at curvatures >= 1 1/m (no clamp applies).
+        let mut values = Vec::with_capacity(nodes);
         for k in 0..nodes {
             let octave = (k / per_octave) as i64 - LINE_OCTAVES;
             let frac = (k % per_octave) as f64 / per_octave as f64;
@@ -156,11 +153,11 @@ impl StripTable {
             } else {
                 (1.0 / ratio, 1.0)
             };
-            t.coef
-                .push(0.75 * hertz_stiffness(hertz, a, b, e_star) * b.sqrt());
+            values.push(0.75 * hertz_stiffness(hertz, a, b, e_star) * b.sqrt());
         }
+        t.coef = values.windows(2).map(|c| [c[0], c[1] - c[0]]).collect();
         for i in 0..n.saturating_sub(1) {
-            t.start.push(t.strip.len() as u32);
+            t.start.push(t.s.len() as u32);
             if !(w.contactable[i] && w.contactable[i + 1]) {
                 continue;
             }
@@ -173,20 +170,34 @@ impl StripTable {
                 let (r, dr, d2r) = w.at2(s);
                 let (_, _, kw) = w.at(s);
                 let a_curv = 0.5 / (r * (1.0 + dr * dr).sqrt());
-                t.strip.push(Strip {
-                    s,
-                    eta: tape_offset + s,
-                    r,
-                    dr,
-                    d2r,
-                    kw,
-                    a_curv,
-                    inv_a: 1.0 / a_curv.max(MIN_CURVATURE),
-                    ds,
-                });
+                t.s.push(s);
+                t.eta.push(tape_offset + s);
+                t.r.push(r);
+                t.dr.push(dr);
+                t.d2r.push(d2r);
+                t.kw.push(kw);
+                t.a_curv.push(a_curv);
+                t.inv_a.push(1.0 / a_curv.max(MIN_CURVATURE));
+                t.ds.push(ds);
             }
         }
-        t.start.push(t.strip.len() as u32);
+        t.start.push(t.s.len() as u32);
+        // `LANES` unused strips after the last, so that every block reads whole arrays.
+        for _ in 0..batch::LANES {
+            for (v, fill) in [
+                (&mut t.s, 0.0),
+                (&mut t.eta, 0.0),
+                (&mut t.r, 1.0),
+                (&mut t.dr, 0.0),
+                (&mut t.d2r, 0.0),
+                (&mut t.kw, 0.0),
+                (&mut t.a_curv, 1.0),
+                (&mut t.inv_a, 1.0),
+                (&mut t.ds, 0.0),
+            ] {
+                v.push(fill);
+            }
+        }
         t
     }
 
@@ -194,7 +205,7 @@ impl StripTable {
     /// sqrt(B) (module docs), N/m^2, for the clamped relative curvatures A = 1 / `inv_a`,
     /// B = `b_c` > 0: linear in B / A between nodes 0.4 % apart, indexed by the bits of the
     /// ratio (no logarithm); outside the table's 2^-20..2^20, Hertz's formula itself.
-    #[inline]
+    #[inline(always)]
     fn coefficient(&self, hertz: &HertzTable, inv_a: f64, b_c: f64, e_star: f64) -> f64 {
         let ratio = b_c * inv_a;
         let bits = ratio.to_bits();
@@ -205,17 +216,18 @@ impl StripTable {
         let low = 52 - LINE_NODE_BITS;
         let mantissa = bits & ((1u64 << 52) - 1);
         let k = ((octave + LINE_OCTAVES) as usize) << LINE_NODE_BITS | (mantissa >> low) as usize;
-        let f = (mantissa & ((1u64 << low) - 1)) as f64 * (1.0 / (1u64 << low) as f64);
-        let (c0, c1) = (self.coef[k], self.coef[k + 1]);
-        c0 + f * (c1 - c0)
+        // (The fraction's integer is below 2^44: exact as i64 as in u64.)
+        let f = ((mantissa & ((1u64 << low) - 1)) as i64) as f64 * (1.0 / (1u64 << low) as f64);
+        let [c0, dc] = self.coef[k];
+        c0 + f * dc
     }
 
-    /// The strips of wheel interval `i`.
+    /// The strip index range of wheel interval `i`.
     #[inline]
-    fn of(&self, i: usize) -> &[Strip] {
+    fn of(&self, i: usize) -> (usize, usize) {
         match (self.start.get(i), self.start.get(i + 1)) {
-            (Some(&a), Some(&b)) => &self.strip[a as usize..b as usize],
-            _ => &[],
+            (Some(&a), Some(&b)) => (a as usize, b as usize),
+            _ => (0, 0),
         }
     }
 }
@@ -238,20 +250,153 @@ fn interval_clear(g0: f64, g1: f64, d0: f64, d1: f64) -> bool {
     g0.min(g1) > dip
 }
 
-impl WheelRailContact {
-    /// The node gap of wheel sample `i` as the scan computes it (linear rail; +inf where
-    /// the wheel cannot touch).
-    #[inline(always)]
-    fn strip_node_gap(&self, f: &Frame, i: usize, rail_z: f64) -> f64 {
-        let w = &self.wheel;
-        if !w.contactable[i] {
-            return f64::INFINITY;
-        }
-        let eta = self.tape_offset + w.s0 + i as f64 * w.ds;
-        let (u, z, _) = f.envelope(eta, w.radius[i], w.radius_slope[i]);
-        z - self.rail.height_linear(u) - rail_z
+/// Node gaps evaluated per call of the gap cache when a sample is missing.
+const GAP_REFILL: usize = 8;
+
+/// The node gaps of one strip contact call, evaluated in blocks
+/// ([`WheelRailContact::node_gaps`]) the first time the walk over the intervals asks for
+/// them: the same values as sample by sample, in fewer instructions.
+struct GapCache {
+    /// The samples `base .. base + len` are held in `g`.
+    base: usize,
+    len: usize,
+    g: [f64; 64],
+}
+
+impl GapCache {
+    /// The gaps of samples `from .. to` (at most 64 of them, clipped to the wheel table).
+    fn new(c: &WheelRailContact, f: &Frame, rail_z: f64, from: usize, to: usize) -> GapCache {
+        let mut cache = GapCache {
+            base: from,
+            len: 0,
+            g: [0.0; 64],
+        };
+        let to = to.min(from + 64).min(c.wheel.radius.len()).max(from);
+        c.node_gaps_all(f, rail_z, from, &mut cache.g[..to - from]);
+        cache.len = to - from;
+        cache
     }
 
+    /// The node gap of wheel sample `i` (the scan's: linear rail, +inf where the wheel
+    /// cannot touch).
+    #[inline(always)]
+    fn get(&mut self, c: &WheelRailContact, f: &Frame, rail_z: f64, i: usize) -> f64 {
+        let k = i.wrapping_sub(self.base);
+        if k < self.len {
+            return self.g[k];
+        }
+        // A block around `i` in the direction the walk goes (down below the held samples,
+        // up above them).
+        let n = c.wheel.radius.len();
+        let from = if i < self.base {
+            i.saturating_sub(GAP_REFILL - 1)
+        } else {
+            i
+        };
+        let to = (i + GAP_REFILL).min(n).max(i + 1);
+        c.node_gaps_all(f, rail_z, from, &mut self.g[..to - from]);
+        self.base = from;
+        self.len = to - from;
+        self.g[i - from]
+    }
+}
+
+/// The runs of loaded strips collected by one strip contact call.
+struct Runs {
+    run: [Run; MAX_RUNS],
+    count: usize,
+    /// Whether the last strip evaluated was loaded (the next loaded one joins its run).
+    open: bool,
+}
+
+impl Runs {
+    /// One loaded strip's sums added to the open run, or to a new one.
+    #[inline(always)]
+    fn add(&mut self, strip: &Run) {
+        if !self.open {
+            if self.count == MAX_RUNS {
+                // Out of slots: the rest joins the last run (sums still exact).
+                self.count -= 1;
+            } else {
+                self.run[self.count] = Run::default();
+            }
+            self.count += 1;
+            self.open = true;
+        }
+        self.run[self.count - 1].add(strip);
+    }
+}
+
+/// The envelope points of a block of strips with their rates along s (as
+/// `envelope_rate`), in side coordinates.
+struct EnvelopeRates {
+    u: [f64; batch::LANES],
+    z: [f64; batch::LANES],
+    du: [f64; batch::LANES],
+    dz: [f64; batch::LANES],
+    /// The strip's lead x on the envelope, m.
+    x: [f64; batch::LANES],
+}
+
+/// `envelope_rate` of a block of strips from their radius, dr/ds, d2r/ds2 and axle
+/// coordinate, lane by lane. Not inlined: on its own the compiler vectorises it.
+#[inline(never)]
+fn envelope_rates(
+    f: &Frame,
+    r: &[f64; batch::LANES],
+    dr: &[f64; batch::LANES],
+    d2r: &[f64; batch::LANES],
+    eta: &[f64; batch::LANES],
+) -> EnvelopeRates {
+    const L: usize = batch::LANES;
+    let mut e = EnvelopeRates {
+        u: [0.0; L],
+        z: [0.0; L],
+        du: [0.0; L],
+        dz: [0.0; L],
+        x: [0.0; L],
+    };
+    for j in 0..L {
+        let st = (-dr[j] * f.tps).clamp(-0.95, 0.95);
+        let ct = (1.0 - st * st).sqrt();
+        let dst = if st.abs() < 0.95 {
+            -d2r[j] * f.tps
+        } else {
+            0.0
+        };
+        let dct = -st * dst / ct;
+        let up = eta[j] * f.cps + r[j] * st * f.sps;
+        let zp = -r[j] * ct;
+        let dup = f.cps + (dr[j] * st + r[j] * dst) * f.sps;
+        let dzp = -dr[j] * ct - r[j] * dct;
+        e.u[j] = f.yw + up * f.cf - zp * f.sf;
+        e.z[j] = f.z + up * f.sf + zp * f.cf;
+        e.du[j] = dup * f.cf - dzp * f.sf;
+        e.dz[j] = dup * f.sf + dzp * f.cf;
+        e.x[j] = -eta[j] * f.sps + r[j] * st * f.cps;
+    }
+    e
+}
+
+/// The strip loads c (-g) du ds and 1 / |(du, dz)| of a block, lane by lane (vectorised;
+/// lanes that are not loaded are not used).
+#[inline(never)]
+fn strip_loads(
+    coef: &[f64; batch::LANES],
+    g: &[f64; batch::LANES],
+    du: &[f64; batch::LANES],
+    dz: &[f64; batch::LANES],
+    ds: &[f64; batch::LANES],
+) -> ([f64; batch::LANES], [f64; batch::LANES]) {
+    let (mut load, mut inv_l) = ([0.0f64; batch::LANES], [0.0f64; batch::LANES]);
+    for j in 0..batch::LANES {
+        load[j] = coef[j] * (-g[j]) * du[j] * ds[j];
+        inv_l[j] = 1.0 / (du[j] * du[j] + dz[j] * dz[j]).sqrt();
+    }
+    (load, inv_l)
+}
+
+impl WheelRailContact {
     /// The patches of one wheel by the strip method (module docs). No allocation.
     ///
     /// Which strips are evaluated: the wheel samples in the contact search's window (the
@@ -261,7 +406,8 @@ impl WheelRailContact {
     /// the window holds every minimum that can touch); inside, only intervals that are not
     /// clear. A skipped strip is one that carries no load, so the result is that of every
     /// strip over the rail head's whole reach (`narrow` = false evaluates all of them:
-    /// `strip_window_keeps_every_loaded_strip` compares the two).
+    /// `strip_window_keeps_every_loaded_strip` compares the two). The strips of neighbouring
+    /// intervals that are not clear are evaluated together, in blocks ([`Self::add_strips`]).
     pub(super) fn strip_patches(
         &self,
         side: Side,
@@ -282,7 +428,8 @@ impl WheelRailContact {
         } else {
             (reach_lo, reach_hi)
         };
-        let gap = |i: usize| self.strip_node_gap(&f, i, rail_z);
+        let mut cache = GapCache::new(self, &f, rail_z, lo.saturating_sub(2).max(reach_lo), hi + 2);
+        let mut gap = |i: usize| cache.get(self, &f, rail_z, i);
         // Extend the start downwards while the interval below it may touch or the gap falls
         // outwards. (g_a .. g_d: the gaps at lo - 2 .. lo + 1.)
         if narrow {
@@ -305,9 +452,13 @@ impl WheelRailContact {
             }
         }
         let st = &self.strips;
-        let mut runs = [Run::default(); MAX_RUNS];
-        let mut n_runs = 0usize;
-        let mut open = false;
+        let mut runs = Runs {
+            run: [Run::default(); MAX_RUNS],
+            count: 0,
+            open: false,
+        };
+        // The strips [a, b) of the intervals not clear since the last clear one.
+        let (mut seg_a, mut seg_b) = (0usize, 0usize);
         // Interval k = (k, k + 1) with the gaps at k - 1 .. k + 2.
         let mut gm = if lo > reach_lo { gap(lo - 1) } else { f64::NAN };
         let mut g0 = gap(lo);
@@ -318,23 +469,30 @@ impl WheelRailContact {
             let clear = !(g0.is_finite() && g1.is_finite())
                 || interval_clear(g0, g1, gm - 2.0 * g0 + g1, g0 - 2.0 * g1 + g2);
             if clear {
-                open = false;
+                self.add_strips(&f, rail_z, seg_a, seg_b, &mut runs);
+                seg_b = seg_a;
+                runs.open = false;
                 // Past the window: stop once clear with the gap not falling outwards.
                 let falling_outwards = g2 < g1;
                 if k + 1 >= hi && !falling_outwards {
                     break;
                 }
             } else {
-                for strip in st.of(k) {
-                    self.add_strip(&f, strip, rail_z, &mut runs, &mut n_runs, &mut open);
+                let (a, b) = st.of(k);
+                if a != seg_b {
+                    self.add_strips(&f, rail_z, seg_a, seg_b, &mut runs);
+                    seg_a = a;
                 }
+                seg_b = b;
             }
             gm = g0;
             g0 = g1;
             g1 = g2;
             k += 1;
         }
+        self.add_strips(&f, rail_z, seg_a, seg_b, &mut runs);
         // Down to MAX_PATCHES by merging the neighbouring pair with the smallest load.
+        let (runs, mut n_runs) = (&mut runs.run, runs.count);
         while n_runs > MAX_PATCHES {
             let mut best = 0;
             for p in 1..n_runs - 1 {
@@ -357,84 +515,90 @@ impl WheelRailContact {
         }
     }
 
-    /// One strip's load (module docs) added to the open run, or a run closed by an unloaded
-    /// strip. The envelope point and its rates along s as `envelope_rate`, from the strip's
-    /// stored wheel values; the normal of the envelope curve, (-dz, du) / |(du, dz)| in side
-    /// coordinates, is the surface normal (the silhouette's tangent is normal to it), so
-    /// cos(gamma) = du / L, sin(gamma) = dz / L, and the load over the strip's arc L ds is
-    /// c h L ds = c (-g) du ds with h = -g cos(gamma).
+    /// The loads of strips `a .. b` (module docs) added to the runs in order, an unloaded
+    /// strip closing the open run; [`batch::LANES`] strips at a time.
+    #[inline]
+    fn add_strips(&self, f: &Frame, rail_z: f64, a: usize, b: usize, runs: &mut Runs) {
+        let mut from = a;
+        while from < b {
+            let m = (b - from).min(batch::LANES);
+            self.strip_block(f, rail_z, from, m, runs);
+            from += m;
+        }
+    }
+
+    /// The strips `from .. from + m` (m <= `LANES`). The envelope point and its rates along s
+    /// as `envelope_rate`, from the strip's stored wheel values; the normal of the envelope
+    /// curve, (-dz, du) / |(du, dz)| in side coordinates, is the surface normal (the
+    /// silhouette's tangent is normal to it), so cos(gamma) = du / L, sin(gamma) = dz / L,
+    /// and the load over the strip's arc L ds is c h L ds = c (-g) du ds with
+    /// h = -g cos(gamma). Lane by lane in passes (envelope, rail, coefficient, load), then
+    /// the runs in order: each strip's values are those of one strip at a time, bit for bit.
     #[inline(always)]
-    fn add_strip(
-        &self,
-        f: &Frame,
-        strip: &Strip,
-        rail_z: f64,
-        runs: &mut [Run; MAX_RUNS],
-        n_runs: &mut usize,
-        open: &mut bool,
-    ) {
-        let (r, dr) = (strip.r, strip.dr);
-        let st = (-dr * f.tps).clamp(-0.95, 0.95);
-        let ct = (1.0 - st * st).sqrt();
-        let dst = if st.abs() < 0.95 {
-            -strip.d2r * f.tps
-        } else {
-            0.0
-        };
-        let dct = -st * dst / ct;
-        let up = strip.eta * f.cps + r * st * f.sps;
-        let zp = -r * ct;
-        let dup = f.cps + (dr * st + r * dst) * f.sps;
-        let dzp = -dr * ct - r * dct;
-        let u = f.yw + up * f.cf - zp * f.sf;
-        let z = f.z + up * f.sf + zp * f.cf;
-        let du = dup * f.cf - dzp * f.sf;
-        let dz = dup * f.sf + dzp * f.cf;
-        let (height, rail_curvature) = self.rail.height_curvature(u);
-        let g = z - height - rail_z;
-        // Loaded only where the gap is negative and the envelope faces the rail (du > 0).
-        if !(g < 0.0 && du > 0.0) {
-            *open = false;
-            return;
-        }
-        let b_curv = 0.5 * (strip.kw - rail_curvature);
-        let coef = self.strips.coefficient(
-            &self.hertz,
-            strip.inv_a,
-            b_curv.max(MIN_CURVATURE),
-            self.e_star,
+    fn strip_block(&self, f: &Frame, rail_z: f64, from: usize, m: usize, runs: &mut Runs) {
+        const L: usize = batch::LANES;
+        let m = m.min(L);
+        let t = &self.strips;
+        let e = envelope_rates(
+            f,
+            batch::block(&t.r, from),
+            batch::block(&t.dr, from),
+            batch::block(&t.d2r, from),
+            batch::block(&t.eta, from),
         );
-        let load = coef * (-g) * du * strip.ds;
-        if !load.is_finite() {
-            return;
+        let (kw, inv_a, ds) = (
+            batch::block(&t.kw, from),
+            batch::block(&t.inv_a, from),
+            batch::block(&t.ds, from),
+        );
+        let (r, a_curv, s) = (
+            batch::block(&t.r, from),
+            batch::block(&t.a_curv, from),
+            batch::block(&t.s, from),
+        );
+        let (u, z, du, dz, x) = (&e.u, &e.z, &e.du, &e.dz, &e.x);
+        let (mut g, mut b_curv) = ([0.0f64; L], [0.0f64; L]);
+        for j in 0..m {
+            let (height, rail_curvature) = self.lanes.height_curvature(u[j]);
+            g[j] = z[j] - height - rail_z;
+            b_curv[j] = 0.5 * (kw[j] - rail_curvature);
         }
-        let inv_l = 1.0 / (du * du + dz * dz).sqrt();
-        let (sg, cg) = (dz * inv_l, du * inv_l);
-        // The strip's lead x on the envelope.
-        let x = -strip.eta * f.sps + r * st * f.cps;
-        let strip_run = Run {
-            load,
-            fu: -load * sg,
-            fz: load * cg,
-            u: load * u,
-            z: load * z,
-            x: load * x,
-            a_curv: load * strip.a_curv,
-            b_curv: load * b_curv,
-            radius: load * r,
-            s: load * strip.s,
-        };
-        if !*open {
-            if *n_runs == MAX_RUNS {
-                // Out of slots: the rest joins the last run (sums still exact).
-                *n_runs -= 1;
-            } else {
-                runs[*n_runs] = Run::default();
+        // Loaded only where the gap is negative and the envelope faces the rail (du > 0).
+        let mut coef = [0.0f64; L];
+        for j in 0..m {
+            if g[j] < 0.0 && du[j] > 0.0 {
+                coef[j] = t.coefficient(
+                    &self.hertz,
+                    inv_a[j],
+                    b_curv[j].max(MIN_CURVATURE),
+                    self.e_star,
+                );
             }
-            *n_runs += 1;
-            *open = true;
         }
-        runs[*n_runs - 1].add(&strip_run);
+        let (load, inv_l) = strip_loads(&coef, &g, du, dz, ds);
+        for j in 0..m {
+            if !(g[j] < 0.0 && du[j] > 0.0) {
+                runs.open = false;
+                continue;
+            }
+            let load = load[j];
+            if !load.is_finite() {
+                continue;
+            }
+            let (sg, cg) = (dz[j] * inv_l[j], du[j] * inv_l[j]);
+            runs.add(&Run {
+                load,
+                fu: -load * sg,
+                fz: load * cg,
+                u: load * u[j],
+                z: load * z[j],
+                x: load * x[j],
+                a_curv: load * a_curv[j],
+                b_curv: load * b_curv[j],
+                radius: load * r[j],
+                s: load * s[j],
+            });
+        }
     }
 
     /// The patch of one run of strips: its force vector, centroid and Hertz ellipse.
@@ -465,5 +629,195 @@ impl WheelRailContact {
             wheel_y: run.s * wt,
             peak_pressure_factor: 1.5,
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::contact::{ContactGeometry, NormalModel};
+    use crate::model::profile::{RailProfile, WheelProfile};
+
+    /// The strip contact as it was before the batched evaluation (one node gap and one
+    /// strip at a time, the rail table's own lookups): the reference the batched code must
+    /// reproduce bit for bit.
+    fn one_at_a_time(
+        c: &WheelRailContact,
+        side: Side,
+        pose: &WheelsetPose,
+        rail_z: f64,
+        out: &mut Patches,
+    ) {
+        out.count = 0;
+        let f = Frame::new(side, pose);
+        let (reach_lo, reach_hi) = c.reach(&f);
+        if reach_hi < reach_lo + 2 {
+            return;
+        }
+        let last = reach_hi - 1;
+        let (mut lo, hi) = c.window(&f, reach_lo, reach_hi);
+        let w = &c.wheel;
+        let gap = |i: usize| {
+            if !w.contactable[i] {
+                return f64::INFINITY;
+            }
+            let eta = c.tape_offset + w.s0 + i as f64 * w.ds;
+            let (u, z, _) = f.envelope(eta, w.radius[i], w.radius_slope[i]);
+            z - c.rail.height_linear(u) - rail_z
+        };
+        let mut gc = gap(lo);
+        let mut gd = if lo < last { gap(lo + 1) } else { f64::NAN };
+        while lo > reach_lo {
+            let gb = gap(lo - 1);
+            let ga = if lo - 1 > reach_lo {
+                gap(lo - 2)
+            } else {
+                f64::NAN
+            };
+            if interval_clear(gb, gc, ga - 2.0 * gb + gc, gb - 2.0 * gc + gd) && gb >= gc {
+                break;
+            }
+            lo -= 1;
+            gd = gc;
+            gc = gb;
+        }
+        let t = &c.strips;
+        let mut runs = Runs {
+            run: [Run::default(); MAX_RUNS],
+            count: 0,
+            open: false,
+        };
+        let mut gm = if lo > reach_lo { gap(lo - 1) } else { f64::NAN };
+        let (mut g0, mut g1) = (gap(lo), gap(lo + 1));
+        let mut k = lo;
+        while k < last {
+            let g2 = if k + 2 <= last { gap(k + 2) } else { f64::NAN };
+            let clear = !(g0.is_finite() && g1.is_finite())
+                || interval_clear(g0, g1, gm - 2.0 * g0 + g1, g0 - 2.0 * g1 + g2);
+            if clear {
+                runs.open = false;
+                if k + 1 >= hi && g2 >= g1 {
+                    break;
+                }
+            } else {
+                let (a, b) = t.of(k);
+                for j in a..b {
+                    let (r, dr) = (t.r[j], t.dr[j]);
+                    let st = (-dr * f.tps).clamp(-0.95, 0.95);
+                    let ct = (1.0 - st * st).sqrt();
+                    let dst = if st.abs() < 0.95 {
+                        -t.d2r[j] * f.tps
+                    } else {
+                        0.0
+                    };
+                    let dct = -st * dst / ct;
+                    let up = t.eta[j] * f.cps + r * st * f.sps;
+                    let zp = -r * ct;
+                    let dup = f.cps + (dr * st + r * dst) * f.sps;
+                    let dzp = -dr * ct - r * dct;
+                    let u = f.yw + up * f.cf - zp * f.sf;
+                    let z = f.z + up * f.sf + zp * f.cf;
+                    let du = dup * f.cf - dzp * f.sf;
+                    let dz = dup * f.sf + dzp * f.cf;
+                    let (height, rail_curvature) = c.rail.height_curvature(u);
+                    let g = z - height - rail_z;
+                    if !(g < 0.0 && du > 0.0) {
+                        runs.open = false;
+                        continue;
+                    }
+                    let b_curv = 0.5 * (t.kw[j] - rail_curvature);
+                    let coef =
+                        t.coefficient(&c.hertz, t.inv_a[j], b_curv.max(MIN_CURVATURE), c.e_star);
+                    let load = coef * (-g) * du * t.ds[j];
+                    if !load.is_finite() {
+                        continue;
+                    }
+                    let inv_l = 1.0 / (du * du + dz * dz).sqrt();
+                    let (sg, cg) = (dz * inv_l, du * inv_l);
+                    let x = -t.eta[j] * f.sps + r * st * f.cps;
+                    runs.add(&Run {
+                        load,
+                        fu: -load * sg,
+                        fz: load * cg,
+                        u: load * u,
+                        z: load * z,
+                        x: load * x,
+                        a_curv: load * t.a_curv[j],
+                        b_curv: load * b_curv,
+                        radius: load * r,
+                        s: load * t.s[j],
+                    });
+                }
+            }
+            gm = g0;
+            g0 = g1;
+            g1 = g2;
+            k += 1;
+        }
+        let (runs, mut n_runs) = (&mut runs.run, runs.count);
+        while n_runs > MAX_PATCHES {
+            let mut best = 0;
+            for p in 1..n_runs - 1 {
+                if runs[p].load + runs[p + 1].load < runs[best].load + runs[best + 1].load {
+                    best = p;
+                }
+            }
+            let next = runs[best + 1];
+            runs[best].add(&next);
+            for p in best + 1..n_runs - 1 {
+                runs[p] = runs[p + 1];
+            }
+            n_runs -= 1;
+        }
+        for run in &runs[..n_runs] {
+            if let Some(patch) = c.strip_patch(&f, run) {
+                out.patch[out.count] = patch;
+                out.count += 1;
+            }
+        }
+    }
+
+    #[test]
+    fn batched_strips_are_the_one_at_a_time_strips_bit_for_bit() {
+        // Over lateral shifts, yaw, roll and depths from a light tread contact to deep
+        // flange contact, on both sides, at 1:40 and 1:20: every patch the same to the last
+        // bit (Debug prints each f64 so that it reads back to its bits, and tells -0 from 0).
+        let mut compared = 0;
+        for inclination in [0.025, 0.05] {
+            let g = ContactGeometry {
+                rail_inclination: inclination,
+                ..ContactGeometry::default()
+            };
+            let c = WheelRailContact::new(&WheelProfile::s1002(), &RailProfile::uic60(), &g)
+                .unwrap()
+                .with_normal_model(NormalModel::Strips);
+            let (mut batched, mut reference) = (Patches::default(), Patches::default());
+            for iy in -30i32..=30 {
+                let y = iy as f64 * 0.33e-3;
+                for yaw in [-0.03, 0.0, 0.009] {
+                    let Some((rest, _, _)) = c.rigid_contact(y, yaw, 0.0, 0.0) else {
+                        continue;
+                    };
+                    for (m, depth) in [3e-6, 60e-6, 200e-6].into_iter().enumerate() {
+                        let pose = WheelsetPose {
+                            z: rest.z - depth,
+                            roll: rest.roll + [-3e-3, 0.0, 2e-3][m],
+                            ..rest
+                        };
+                        for side in [Side::Left, Side::Right] {
+                            c.strip_patches(side, &pose, 2e-5, true, &mut batched);
+                            one_at_a_time(&c, side, &pose, 2e-5, &mut reference);
+                            assert_eq!(
+                                format!("{:?}", batched.as_slice()),
+                                format!("{:?}", reference.as_slice()),
+                                "{pose:?} {side:?}"
+                            );
+                            compared += reference.count;
+                        }
+                    }
+                }
+            }
+        }
+        assert!(compared > 1000, "{compared}");
     }
 }
