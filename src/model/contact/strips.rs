@@ -251,29 +251,41 @@ fn interval_clear(g0: f64, g1: f64, d0: f64, d1: f64) -> bool {
 }
 
 /// Node gaps evaluated per call of the gap cache when a sample is missing.
+/// Node gaps evaluated at a time when the walk leaves the held ones.
 const GAP_REFILL: usize = 8;
+/// Node gaps the cache can hold, and how many of them lie below the first one asked for
+/// (the window's start moves down by 1-7 samples in 99 % of the calls of the bench case).
+const GAP_CAPACITY: usize = 96;
+const GAP_BELOW: usize = 16;
 
 /// The node gaps of one strip contact call, evaluated in blocks
 /// ([`WheelRailContact::node_gaps`]) the first time the walk over the intervals asks for
-/// them: the same values as sample by sample, in fewer instructions.
+/// them, and held while the walk goes on: the same values as sample by sample, each
+/// evaluated once.
 struct GapCache {
-    /// The samples `base .. base + len` are held in `g`.
-    base: usize,
-    len: usize,
-    g: [f64; 64],
+    /// Wheel sample index of `g[0]`.
+    origin: usize,
+    /// The samples `lo .. hi` are held, at `g[lo - origin ..]`.
+    lo: usize,
+    hi: usize,
+    g: [f64; GAP_CAPACITY],
 }
 
 impl GapCache {
-    /// The gaps of samples `from .. to` (at most 64 of them, clipped to the wheel table).
+    /// The gaps of samples `from .. to` (clipped to the wheel table and the capacity).
     fn new(c: &WheelRailContact, f: &Frame, rail_z: f64, from: usize, to: usize) -> GapCache {
+        let origin = from.saturating_sub(GAP_BELOW);
+        let to = to
+            .min(origin + GAP_CAPACITY)
+            .min(c.wheel.radius.len())
+            .max(from);
         let mut cache = GapCache {
-            base: from,
-            len: 0,
-            g: [0.0; 64],
+            origin,
+            lo: from,
+            hi: to,
+            g: [0.0; GAP_CAPACITY],
         };
-        let to = to.min(from + 64).min(c.wheel.radius.len()).max(from);
-        c.node_gaps_all(f, rail_z, from, &mut cache.g[..to - from]);
-        cache.len = to - from;
+        c.node_gaps_all(f, rail_z, from, &mut cache.g[from - origin..to - origin]);
         cache
     }
 
@@ -281,23 +293,26 @@ impl GapCache {
     /// cannot touch).
     #[inline(always)]
     fn get(&mut self, c: &WheelRailContact, f: &Frame, rail_z: f64, i: usize) -> f64 {
-        let k = i.wrapping_sub(self.base);
-        if k < self.len {
-            return self.g[k];
+        if i >= self.lo && i < self.hi {
+            return self.g[i - self.origin];
         }
-        // A block around `i` in the direction the walk goes (down below the held samples,
-        // up above them).
-        let n = c.wheel.radius.len();
-        let from = if i < self.base {
-            i.saturating_sub(GAP_REFILL - 1)
+        // The held range grown to `i` in blocks, where the capacity allows.
+        let (o, n) = (self.origin, c.wheel.radius.len());
+        if i < self.lo && i >= o {
+            let from = i.saturating_sub(GAP_REFILL - 1).max(o);
+            c.node_gaps_all(f, rail_z, from, &mut self.g[from - o..self.lo - o]);
+            self.lo = from;
+        } else if i >= self.hi && i < (o + GAP_CAPACITY).min(n) {
+            let to = (i + GAP_REFILL).min(o + GAP_CAPACITY).min(n);
+            c.node_gaps_all(f, rail_z, self.hi, &mut self.g[self.hi - o..to - o]);
+            self.hi = to;
         } else {
-            i
-        };
-        let to = (i + GAP_REFILL).min(n).max(i + 1);
-        c.node_gaps_all(f, rail_z, from, &mut self.g[..to - from]);
-        self.base = from;
-        self.len = to - from;
-        self.g[i - from]
+            // Beyond the capacity (or past the table's end, where the samples cannot touch).
+            let mut g = [0.0];
+            c.node_gaps(f, rail_z, i, &mut g);
+            return g[0];
+        }
+        self.g[i - o]
     }
 }
 
