@@ -626,7 +626,7 @@ impl WheelRailContact {
         // Normal (-sin gamma, cos gamma) in side coordinates along the force.
         let gamma = (-run.fu).atan2(run.fz);
         let (a_curv, b_curv) = (run.a_curv * wt, run.b_curv * wt);
-        let k_h = hertz_with(&self.hertz, a_curv, b_curv, self.e_star, 0.0).stiffness;
+        let k_h = hertz_stiffness(&self.hertz, a_curv, b_curv, self.e_star);
         let penetration = (normal_force / k_h).powf(2.0 / 3.0);
         let hertz = hertz_with(&self.hertz, a_curv, b_curv, self.e_star, penetration);
         let (normal, longitudinal, lateral) = f.contact_frame(gamma);
