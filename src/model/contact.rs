@@ -359,8 +359,8 @@ impl HertzTable {
     fn kappa_at(&self, rho: f64) -> f64 {
         let x = (rho.max(1.0).ln() / HERTZ_LN_MAX * (HERTZ_NODES - 1) as f64)
             .min((HERTZ_NODES - 1) as f64 - 1e-9);
-        let i = x as usize;
-        let f = x - i as f64;
+        let (i, fi) = table_index(x);
+        let f = x - fi;
         self.kappa[i] + f * (self.kappa[i + 1] - self.kappa[i])
     }
 
@@ -368,11 +368,20 @@ impl HertzTable {
     fn at(&self, rho: f64) -> (f64, f64, f64) {
         let x = (rho.max(1.0).ln() / HERTZ_LN_MAX * (HERTZ_NODES - 1) as f64)
             .min((HERTZ_NODES - 1) as f64 - 1e-9);
-        let i = x as usize;
-        let f = x - i as f64;
+        let (i, fi) = table_index(x);
+        let f = x - fi;
         let l = |v: &Vec<f64>| v[i] + f * (v[i + 1] - v[i]);
         (l(&self.alpha), l(&self.beta), l(&self.kappa))
     }
+}
+
+/// `(x as usize, x as usize as f64)` for a table coordinate x in [0, 2^31) or NaN (0), the
+/// same values through i32 (the unsigned conversions take several instructions each on
+/// x86_64; the table lookups run tens of times per wheel and residual, issue 14).
+#[inline(always)]
+fn table_index(x: f64) -> (usize, f64) {
+    let i = (x as i32).max(0);
+    (i as usize, i as f64)
 }
 
 /// The Hertz solution of one contact.
@@ -469,8 +478,8 @@ impl WheelTable {
     fn hermite(&self, s: f64) -> (usize, f64, f64, f64, f64) {
         let n = self.radius.len();
         let x = ((s - self.s0) / self.ds).clamp(0.0, (n - 1) as f64 - 1e-9);
-        let i = x as usize;
-        let t = x - i as f64;
+        let (i, fi) = table_index(x);
+        let t = x - fi;
         let h = self.ds;
         let (p0, p1) = (self.radius[i], self.radius[i + 1]);
         let (m0, m1) = (self.radius_slope[i] * h, self.radius_slope[i + 1] * h);
@@ -570,8 +579,8 @@ impl RailTable {
         if x.is_nan() || x < 0.0 || x >= (self.z.len() - 1) as f64 {
             return NO_RAIL;
         }
-        let i = x as usize;
-        let t = x - i as f64;
+        let (i, fi) = table_index(x);
+        let t = x - fi;
         self.z[i] + t * (self.z[i + 1] - self.z[i])
     }
 
@@ -581,8 +590,8 @@ impl RailTable {
         if x.is_nan() || x < 0.0 || x >= (self.z.len() - 1) as f64 {
             return NO_RAIL;
         }
-        let i = x as usize;
-        let t = x - i as f64;
+        let (i, fi) = table_index(x);
+        let t = x - fi;
         let (z0, z1) = (self.z[i], self.z[i + 1]);
         let (m0, m1) = (self.slope[i], self.slope[i + 1]);
         if m0.abs() < HERMITE_MAX_SLOPE && m1.abs() < HERMITE_MAX_SLOPE {
@@ -603,8 +612,8 @@ impl RailTable {
         if x.is_nan() || x < 0.0 || x >= (self.z.len() - 1) as f64 {
             return (NO_RAIL, 0.0);
         }
-        let i = x as usize;
-        let t = x - i as f64;
+        let (i, fi) = table_index(x);
+        let t = x - fi;
         let (z0, z1) = (self.z[i], self.z[i + 1]);
         let (m0, m1) = (self.slope[i], self.slope[i + 1]);
         if m0.abs() < HERMITE_MAX_SLOPE && m1.abs() < HERMITE_MAX_SLOPE {
@@ -630,8 +639,8 @@ impl RailTable {
         if x.is_nan() || x < 0.0 || x >= last {
             return (NO_RAIL, self.curvature_at(u));
         }
-        let i = x as usize;
-        let t = x - i as f64;
+        let (i, fi) = table_index(x);
+        let t = x - fi;
         let (z0, z1) = (self.z[i], self.z[i + 1]);
         let (m0, m1) = (self.slope[i], self.slope[i + 1]);
         let z = if m0.abs() < HERMITE_MAX_SLOPE && m1.abs() < HERMITE_MAX_SLOPE {
@@ -658,8 +667,8 @@ impl RailTable {
     /// a picometre of wheelset motion (seen by the rail-flexibility continuity test).
     fn curvature_at(&self, u: f64) -> f64 {
         let x = ((u - self.u0) * self.inv_du).clamp(0.0, (self.z.len() - 1) as f64 - 1e-9);
-        let i = x as usize;
-        let t = x - i as f64;
+        let (i, fi) = table_index(x);
+        let t = x - fi;
         self.curvature[i] + t * (self.curvature[i + 1] - self.curvature[i])
     }
 }
