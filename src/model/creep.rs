@@ -663,8 +663,12 @@ impl CreepSolver {
             let (mut px_lo, mut py_lo, mut px_hi, mut py_hi) = (0.0, 0.0, 0.0, 0.0);
             let (mut sfx, mut sfy, mut smz) = (0.0, 0.0, 0.0);
             let mut x_prev = half;
-            for i in 0..self.nx {
-                let x = half - (i as f64 + 0.5) * dx;
+            // The cell index as a float, counted (exact: a small integer; the unsigned
+            // conversion of i took several instructions per cell).
+            let mut fi = 0.0f64;
+            for _ in 0..self.nx {
+                let x = half - (fi + 0.5) * dx;
+                fi += 1.0;
                 let step = x_prev - x;
                 let dwy = (sy + sphi * 0.5 * (x_prev + x)) * step;
                 px_lo -= sx_lo * step;
@@ -707,8 +711,10 @@ impl CreepSolver {
             let (mut px, mut py) = (0.0, 0.0);
             let (mut sfx, mut sfy, mut smz) = (0.0, 0.0, 0.0);
             let mut x_prev = half;
-            for i in 0..self.nx {
-                let x = half - (i as f64 + 0.5) * dx;
+            let mut fi = 0.0f64;
+            for _ in 0..self.nx {
+                let x = half - (fi + 0.5) * dx;
+                fi += 1.0;
                 let step = x_prev - x;
                 px -= sx * step;
                 py -= (sy + sphi * 0.5 * (x_prev + x)) * step;
