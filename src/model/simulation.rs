@@ -1411,6 +1411,10 @@ impl Simulation {
         // is taken into the last step, so no sliver step is made.
         let slack = SLIVER * h + 4.0 * f64::EPSILON * t_end.abs();
         let mut k = 1.0;
+        // The outputs are a function of the state, the wheel forces and the assessment: they
+        // are computed once, at the end of the call (or where it ends early), not after every
+        // internal step (6 k instructions per step, 3.5 % of a Hertz step; issue 14).
+        let mut stepped = false;
         while self.time() < t_end {
             let t_k = t_start + k * h;
             let t_next = if t_k >= t_end - slack { t_end } else { t_k };
@@ -1422,6 +1426,9 @@ impl Simulation {
                 self.stepper.q()[wheelset_dof(0) + X],
             );
             if let Some(e) = self.wagon.track().beyond_end(x_lead) {
+                if stepped {
+                    self.update_outputs();
+                }
                 return Err(ModelError::OutsideTrack {
                     message: format!("at t = {t_next:.6} s: {e}"),
                 });
@@ -1454,7 +1461,9 @@ impl Simulation {
                 return Err(error);
             }
             // The wheel forces are those of the last residual evaluation of the step, at the
-            // converged iterate (within the displacement tolerance of the accepted state).
+            // converged iterate (within the displacement tolerance of the accepted state). (An
+            // assessment error, a non-finite input the converged Newton iteration excludes,
+            // leaves the outputs of the call before.)
             let input = self.assess_input();
             self.assessment
                 .update(self.time() - t_before, &input)
@@ -1463,9 +1472,10 @@ impl Simulation {
                     message: e.to_string(),
                 })?;
             self.body_acceleration = self.integrator_body_acceleration();
-            self.update_outputs();
+            stepped = true;
             if let Some(reason) = self.derailment_check() {
                 self.derailed = Some(reason.clone());
+                self.update_outputs();
                 self.outputs.derailed = true;
                 return Ok(StepOutcome::Terminated {
                     last_good_time: self.time(),
@@ -1473,6 +1483,9 @@ impl Simulation {
                 });
             }
             k += 1.0;
+        }
+        if stepped {
+            self.update_outputs();
         }
         Ok(StepOutcome::Continue)
     }
