@@ -296,7 +296,14 @@ impl GapCache {
         if i >= self.lo && i < self.hi {
             return self.g[i - self.origin];
         }
-        // The held range grown to `i` in blocks, where the capacity allows.
+        self.miss(c, f, rail_z, i)
+    }
+
+    /// [`GapCache::get`] of a sample not held: the held range grown to `i` in blocks, where
+    /// the capacity allows (out of line: the walk asks for one gap at a time and holds
+    /// most, so the hit stays a compare and a load).
+    #[inline(never)]
+    fn miss(&mut self, c: &WheelRailContact, f: &Frame, rail_z: f64, i: usize) -> f64 {
         let (o, n) = (self.origin, c.wheel.radius.len());
         if i < self.lo && i >= o {
             let from = i.saturating_sub(GAP_REFILL - 1).max(o);
@@ -306,8 +313,17 @@ impl GapCache {
             let to = (i + GAP_REFILL).min(o + GAP_CAPACITY).min(n);
             c.node_gaps_all(f, rail_z, self.hi, &mut self.g[self.hi - o..to - o]);
             self.hi = to;
+        } else if i >= self.hi && i < n {
+            // Beyond the capacity upwards (a window over the rail head's whole reach, walked
+            // upwards from here on): a new held range from `i` on.
+            let o = i.saturating_sub(GAP_BELOW);
+            let to = (i + GAP_REFILL).min(n);
+            c.node_gaps_all(f, rail_z, i, &mut self.g[i - o..to - o]);
+            (self.origin, self.lo, self.hi) = (o, i, to);
+            return self.g[i - o];
         } else {
-            // Beyond the capacity (or past the table's end, where the samples cannot touch).
+            // Below the held range's room (a window's start extended far down) or past the
+            // table's end (where the samples cannot touch): this sample alone.
             let mut g = [0.0];
             c.node_gaps(f, rail_z, i, &mut g);
             return g[0];
@@ -661,6 +677,7 @@ mod tests {
         side: Side,
         pose: &WheelsetPose,
         rail_z: f64,
+        narrow: bool,
         out: &mut Patches,
     ) {
         out.count = 0;
@@ -670,7 +687,11 @@ mod tests {
             return;
         }
         let last = reach_hi - 1;
-        let (mut lo, hi) = c.window(&f, reach_lo, reach_hi);
+        let (mut lo, hi) = if narrow {
+            c.window(&f, reach_lo, reach_hi)
+        } else {
+            (reach_lo, reach_hi)
+        };
         let w = &c.wheel;
         let gap = |i: usize| {
             if !w.contactable[i] {
@@ -682,7 +703,7 @@ mod tests {
         };
         let mut gc = gap(lo);
         let mut gd = if lo < last { gap(lo + 1) } else { f64::NAN };
-        while lo > reach_lo {
+        while narrow && lo > reach_lo {
             let gb = gap(lo - 1);
             let ga = if lo - 1 > reach_lo {
                 gap(lo - 2)
@@ -795,8 +816,10 @@ mod tests {
     #[test]
     fn batched_strips_are_the_one_at_a_time_strips_bit_for_bit() {
         // Over lateral shifts, yaw, roll and depths from a light tread contact to deep
-        // flange contact, on both sides, at 1:40 and 1:20: every patch the same to the last
-        // bit (Debug prints each f64 so that it reads back to its bits, and tells -0 from 0).
+        // flange contact, on both sides, at 1:40 and 1:20, in the search window and over the
+        // rail head's whole reach (longer than the gap cache holds): every patch the same to
+        // the last bit (Debug prints each f64 so that it reads back to its bits, and tells -0
+        // from 0).
         let mut compared = 0;
         for inclination in [0.025, 0.05] {
             let g = ContactGeometry {
@@ -819,13 +842,16 @@ mod tests {
                             roll: rest.roll + [-3e-3, 0.0, 2e-3][m],
                             ..rest
                         };
-                        for side in [Side::Left, Side::Right] {
-                            c.strip_patches(side, &pose, 2e-5, true, &mut batched);
-                            one_at_a_time(&c, side, &pose, 2e-5, &mut reference);
+                        for (side, narrow) in [Side::Left, Side::Right]
+                            .into_iter()
+                            .flat_map(|side| [(side, true), (side, false)])
+                        {
+                            c.strip_patches(side, &pose, 2e-5, narrow, &mut batched);
+                            one_at_a_time(&c, side, &pose, 2e-5, narrow, &mut reference);
                             assert_eq!(
                                 format!("{:?}", batched.as_slice()),
                                 format!("{:?}", reference.as_slice()),
-                                "{pose:?} {side:?}"
+                                "{pose:?} {side:?} narrow {narrow}"
                             );
                             compared += reference.count;
                         }
