@@ -606,7 +606,7 @@ impl RailTable {
     }
 
     /// Height and dz/du, the same interpolation as [`RailTable::height`].
-    #[inline]
+    #[inline(always)]
     fn height_d(&self, u: f64) -> (f64, f64) {
         let x = (u - self.u0) * self.inv_du;
         if x.is_nan() || x < 0.0 || x >= (self.z.len() - 1) as f64 {
@@ -1114,7 +1114,7 @@ impl WheelRailContact {
 
     /// The envelope point at `s` with its derivatives along s (chain rule through the
     /// envelope) and its normal's angle.
-    #[inline]
+    #[inline(always)]
     fn envelope_rate(&self, f: &Frame, s: f64) -> EnvelopePoint {
         let (r, dr, d2r) = self.wheel.at2(s);
         let eta = self.tape_offset + s;
@@ -1139,7 +1139,7 @@ impl WheelRailContact {
     }
 
     /// Gap and its analytic derivative d(gap)/ds at `s`.
-    #[inline]
+    #[inline(always)]
     fn gap_slope(&self, f: &Frame, s: f64, rail_z: f64) -> (f64, f64) {
         let e = self.envelope_rate(f, s);
         let (zr, dzr) = self.rail.height_d(e.u);
