@@ -504,7 +504,7 @@ impl WheelTable {
 
     /// Radius, dr/ds and profile curvature at continuous `s` (m): the Hermite radius and
     /// slope, curvature linear between the samples.
-    #[inline]
+    #[inline(always)]
     fn at(&self, s: f64) -> (f64, f64, f64) {
         let (i, t, r, dr, _) = self.hermite(s);
         let k = self.curvature[i] + t * (self.curvature[i + 1] - self.curvature[i]);
@@ -512,7 +512,7 @@ impl WheelTable {
     }
 
     /// Radius, dr/ds and d2r/ds2 of the Hermite wheel at `s`.
-    #[inline]
+    #[inline(always)]
     fn at2(&self, s: f64) -> (f64, f64, f64) {
         let (_, _, r, dr, d2r) = self.hermite(s);
         (r, dr, d2r)
@@ -1105,7 +1105,7 @@ impl WheelRailContact {
     }
 
     /// Vertical gap of the envelope at continuous profile coordinate `s`.
-    #[inline]
+    #[inline(always)]
     fn gap_at(&self, f: &Frame, s: f64, rail_z: f64) -> f64 {
         let (r, dr, _) = self.wheel.at(s);
         let (u, z, _) = f.envelope(self.tape_offset + s, r, dr);
