@@ -1979,7 +1979,8 @@ impl Frame {
 mod tests {
     use super::*;
 
-    fn standard() -> WheelRailContact {
+    /// S1002 on UIC60 in the default geometry (shared with the submodules' tests).
+    pub(super) fn standard() -> WheelRailContact {
         WheelRailContact::new(
             &WheelProfile::s1002(),
             &RailProfile::uic60(),

@@ -220,17 +220,9 @@ impl WheelRailContact {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::contact::{ContactGeometry, WheelsetPose};
-    use crate::model::profile::{RailProfile, Side, WheelProfile};
-
-    fn standard() -> WheelRailContact {
-        WheelRailContact::new(
-            &WheelProfile::s1002(),
-            &RailProfile::uic60(),
-            &ContactGeometry::default(),
-        )
-        .unwrap()
-    }
+    use crate::model::contact::tests::standard;
+    use crate::model::contact::WheelsetPose;
+    use crate::model::profile::Side;
 
     #[test]
     fn rail_lookups_are_the_rail_table_bit_for_bit() {

@@ -522,7 +522,12 @@ impl WheelRailContact {
             k += 1;
         }
         self.add_strips(&f, rail_z, seg_a, seg_b, &mut runs);
-        // Down to MAX_PATCHES by merging the neighbouring pair with the smallest load.
+        self.patches_from_runs(&f, &mut runs, out);
+    }
+
+    /// The runs down to [`MAX_PATCHES`] by merging the neighbouring pair with the smallest
+    /// load, then one patch per run into `out`.
+    fn patches_from_runs(&self, f: &Frame, runs: &mut Runs, out: &mut Patches) {
         let (runs, mut n_runs) = (&mut runs.run, runs.count);
         while n_runs > MAX_PATCHES {
             let mut best = 0;
@@ -539,7 +544,7 @@ impl WheelRailContact {
             n_runs -= 1;
         }
         for run in &runs[..n_runs] {
-            if let Some(patch) = self.strip_patch(&f, run) {
+            if let Some(patch) = self.strip_patch(f, run) {
                 out.patch[out.count] = patch;
                 out.count += 1;
             }
@@ -790,27 +795,8 @@ mod tests {
             g1 = g2;
             k += 1;
         }
-        let (runs, mut n_runs) = (&mut runs.run, runs.count);
-        while n_runs > MAX_PATCHES {
-            let mut best = 0;
-            for p in 1..n_runs - 1 {
-                if runs[p].load + runs[p + 1].load < runs[best].load + runs[best + 1].load {
-                    best = p;
-                }
-            }
-            let next = runs[best + 1];
-            runs[best].add(&next);
-            for p in best + 1..n_runs - 1 {
-                runs[p] = runs[p + 1];
-            }
-            n_runs -= 1;
-        }
-        for run in &runs[..n_runs] {
-            if let Some(patch) = c.strip_patch(&f, run) {
-                out.patch[out.count] = patch;
-                out.count += 1;
-            }
-        }
+        // The merge and the patch description are not what the batching changed.
+        c.patches_from_runs(&f, &mut runs, out);
     }
 
     #[test]
