@@ -448,16 +448,8 @@ impl WheelRailContact {
         out: &mut Patches,
     ) {
         out.count = 0;
-        let f = Frame::new(side, pose);
-        let (reach_lo, reach_hi) = self.reach(&f);
-        if reach_hi < reach_lo + 2 {
+        let Some((f, reach_lo, last, mut lo, hi)) = self.strip_span(side, pose, narrow) else {
             return;
-        }
-        let last = reach_hi - 1; // last sample index in reach
-        let (mut lo, hi) = if narrow {
-            self.window(&f, reach_lo, reach_hi)
-        } else {
-            (reach_lo, reach_hi)
         };
         let mut cache = GapCache::new(self, &f, rail_z, lo.saturating_sub(2).max(reach_lo), hi + 2);
         let mut gap = |i: usize| cache.get(self, &f, rail_z, i);
@@ -523,6 +515,28 @@ impl WheelRailContact {
         }
         self.add_strips(&f, rail_z, seg_a, seg_b, &mut runs);
         self.patches_from_runs(&f, &mut runs, out);
+    }
+
+    /// The wheel's frame and the samples a strip contact call looks at: the first sample in
+    /// reach, the last, and the window's start and end (the whole reach unless `narrow`);
+    /// None when fewer than two samples are in reach.
+    fn strip_span(
+        &self,
+        side: Side,
+        pose: &WheelsetPose,
+        narrow: bool,
+    ) -> Option<(Frame, usize, usize, usize, usize)> {
+        let f = Frame::new(side, pose);
+        let (reach_lo, reach_hi) = self.reach(&f);
+        if reach_hi < reach_lo + 2 {
+            return None;
+        }
+        let (lo, hi) = if narrow {
+            self.window(&f, reach_lo, reach_hi)
+        } else {
+            (reach_lo, reach_hi)
+        };
+        Some((f, reach_lo, reach_hi - 1, lo, hi))
     }
 
     /// The runs down to [`MAX_PATCHES`] by merging the neighbouring pair with the smallest
@@ -686,16 +700,8 @@ mod tests {
         out: &mut Patches,
     ) {
         out.count = 0;
-        let f = Frame::new(side, pose);
-        let (reach_lo, reach_hi) = c.reach(&f);
-        if reach_hi < reach_lo + 2 {
+        let Some((f, reach_lo, last, mut lo, hi)) = c.strip_span(side, pose, narrow) else {
             return;
-        }
-        let last = reach_hi - 1;
-        let (mut lo, hi) = if narrow {
-            c.window(&f, reach_lo, reach_hi)
-        } else {
-            (reach_lo, reach_hi)
         };
         let w = &c.wheel;
         let gap = |i: usize| {
