@@ -232,6 +232,35 @@ impl StripTable {
     }
 }
 
+/// The window's start moved down while the interval below it may touch or its gap falls
+/// outwards (g_a .. g_d: the gaps at lo - 2 .. lo + 1), not below `reach_lo`; `last` is the
+/// last sample in reach.
+#[inline]
+fn extend_start(
+    mut lo: usize,
+    reach_lo: usize,
+    last: usize,
+    gap: &mut impl FnMut(usize) -> f64,
+) -> usize {
+    let mut gc = gap(lo);
+    let mut gd = if lo < last { gap(lo + 1) } else { f64::NAN };
+    while lo > reach_lo {
+        let gb = gap(lo - 1);
+        let ga = if lo - 1 > reach_lo {
+            gap(lo - 2)
+        } else {
+            f64::NAN
+        };
+        if interval_clear(gb, gc, ga - 2.0 * gb + gc, gb - 2.0 * gc + gd) && gb >= gc {
+            break;
+        }
+        lo -= 1;
+        gd = gc;
+        gc = gb;
+    }
+    lo
+}
+
 /// Whether no strip of the interval between two samples with gaps `g0`, `g1` can touch: both
 /// above the most the gap can dip between them. The dip of a smooth gap below its lower node
 /// is at most g'' ds^2 / 8; the sampled second differences `d0`, `d1` at the two nodes are
@@ -453,26 +482,8 @@ impl WheelRailContact {
         };
         let mut cache = GapCache::new(self, &f, rail_z, lo.saturating_sub(2).max(reach_lo), hi + 2);
         let mut gap = |i: usize| cache.get(self, &f, rail_z, i);
-        // Extend the start downwards while the interval below it may touch or the gap falls
-        // outwards. (g_a .. g_d: the gaps at lo - 2 .. lo + 1.)
         if narrow {
-            let mut gc = gap(lo);
-            let mut gd = if lo < last { gap(lo + 1) } else { f64::NAN };
-            while lo > reach_lo {
-                let gb = gap(lo - 1);
-                let ga = if lo - 1 > reach_lo {
-                    gap(lo - 2)
-                } else {
-                    f64::NAN
-                };
-                let clear = interval_clear(gb, gc, ga - 2.0 * gb + gc, gb - 2.0 * gc + gd);
-                if clear && gb >= gc {
-                    break;
-                }
-                lo -= 1;
-                gd = gc;
-                gc = gb;
-            }
+            lo = extend_start(lo, reach_lo, last, &mut gap);
         }
         let st = &self.strips;
         let mut runs = Runs {
@@ -704,7 +715,7 @@ mod tests {
             return;
         };
         let w = &c.wheel;
-        let gap = |i: usize| {
+        let mut gap = |i: usize| {
             if !w.contactable[i] {
                 return f64::INFINITY;
             }
@@ -712,21 +723,8 @@ mod tests {
             let (u, z, _) = f.envelope(eta, w.radius[i], w.radius_slope[i]);
             z - c.rail.height_linear(u) - rail_z
         };
-        let mut gc = gap(lo);
-        let mut gd = if lo < last { gap(lo + 1) } else { f64::NAN };
-        while narrow && lo > reach_lo {
-            let gb = gap(lo - 1);
-            let ga = if lo - 1 > reach_lo {
-                gap(lo - 2)
-            } else {
-                f64::NAN
-            };
-            if interval_clear(gb, gc, ga - 2.0 * gb + gc, gb - 2.0 * gc + gd) && gb >= gc {
-                break;
-            }
-            lo -= 1;
-            gd = gc;
-            gc = gb;
+        if narrow {
+            lo = extend_start(lo, reach_lo, last, &mut gap);
         }
         let t = &c.strips;
         let mut runs = Runs {
