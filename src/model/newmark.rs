@@ -454,7 +454,18 @@ impl<const N: usize> LuFactors<N> {
     }
 
     /// Solves A x = b in place (b becomes x) with the factors of the last successful `factor`.
+    /// Through `simd::dispatch`: the axpy loops run four lanes wide where the CPU has AVX2
+    /// (the same operations in the same order, so the same bits).
     pub fn solve_in_place(&self, b: &mut Vector<N>) {
+        crate::simd::dispatch(
+            #[inline(always)]
+            || self.substitute(b),
+        );
+    }
+
+    /// [`LuFactors::solve_in_place`]'s permutation and substitutions.
+    #[inline(always)]
+    fn substitute(&self, b: &mut Vector<N>) {
         for k in 0..N {
             let p = self.pivot[k];
             if p != k {
@@ -2142,6 +2153,38 @@ mod tests {
             "{:e}",
             (b - x).amax()
         );
+    }
+
+    #[test]
+    fn lu_solve_is_the_same_bits_on_every_simd_level() {
+        // The substitutions through `simd::dispatch` (AVX2 where the CPU has it) against
+        // the baseline instance: the same operations in the same order, so the same bits,
+        // for a dense factor and one with exact zeros in b (the skipped columns).
+        use crate::simd::{tests::with_level, Level};
+        let a = Matrix::<48>::from_fn(|i, j| {
+            ((i * 5 + j * 11) as f64).cos() + if i == j { 2e-3 } else { 0.0 }
+        });
+        let mut lu = LuFactors::<48>::default();
+        lu.factor(&a).unwrap();
+        for k in 0..4 {
+            let b = Vector::<48>::from_fn(|i, _| {
+                if (i + k) % (k + 2) == 0 {
+                    0.0
+                } else {
+                    ((i * 3 + k) as f64).sin() * 10f64.powi(i as i32 % 7 - 3)
+                }
+            });
+            let (mut dispatched, mut baseline) = (b, b);
+            lu.solve_in_place(&mut dispatched);
+            with_level(Level::Baseline, || lu.solve_in_place(&mut baseline));
+            for i in 0..48 {
+                assert_eq!(
+                    dispatched[i].to_bits(),
+                    baseline[i].to_bits(),
+                    "x[{i}], b {k}"
+                );
+            }
+        }
     }
 
     #[test]

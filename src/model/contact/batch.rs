@@ -167,9 +167,10 @@ pub(super) fn block<T>(v: &[T], from: usize) -> &[T; LANES] {
     v[from..from + LANES].try_into().expect("a block of LANES")
 }
 
-/// `Frame::envelope`'s (u, z), lane by lane. Not inlined: on its own the compiler
-/// vectorises it (two lanes per SSE2 instruction), inlined into the search it did not.
-#[inline(never)]
+/// `Frame::envelope`'s (u, z), lane by lane. Called through `simd::dispatch` (out of line:
+/// on its own the compiler vectorises it, two lanes per SSE2 or four per AVX2 instruction;
+/// inlined into the search it did not).
+#[inline(always)]
 fn envelope_block(
     f: &Frame,
     eta: &[f64; LANES],
@@ -195,11 +196,14 @@ impl WheelRailContact {
     #[inline(always)]
     pub(super) fn node_gaps(&self, f: &Frame, rail_z: f64, from: usize, out: &mut [f64]) {
         let l = &self.lanes;
-        let (u, z) = envelope_block(
-            f,
+        let (eta, r, dr) = (
             block(&l.eta, from),
             block(&l.radius, from),
             block(&l.radius_slope, from),
+        );
+        let (u, z) = crate::simd::dispatch(
+            #[inline(always)]
+            || envelope_block(f, eta, r, dr),
         );
         let ok = block(&l.contactable, from);
         for (j, o) in out.iter_mut().enumerate().take(LANES) {

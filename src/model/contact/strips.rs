@@ -399,8 +399,9 @@ struct EnvelopeRates {
 }
 
 /// `envelope_rate` of a block of strips from their radius, dr/ds, d2r/ds2 and axle
-/// coordinate, lane by lane. Not inlined: on its own the compiler vectorises it.
-#[inline(never)]
+/// coordinate, lane by lane. Called through `simd::dispatch`: out of line, on its own, the
+/// compiler vectorises it.
+#[inline(always)]
 fn envelope_rates(
     f: &Frame,
     r: &[f64; batch::LANES],
@@ -419,11 +420,9 @@ fn envelope_rates(
     for j in 0..L {
         let st = (-dr[j] * f.tps).clamp(-0.95, 0.95);
         let ct = (1.0 - st * st).sqrt();
-        let dst = if st.abs() < 0.95 {
-            -d2r[j] * f.tps
-        } else {
-            0.0
-        };
+        // (d2r read in every lane: a conditional load kept the baseline instance scalar.)
+        let dst_free = -d2r[j] * f.tps;
+        let dst = if st.abs() < 0.95 { dst_free } else { 0.0 };
         let dct = -st * dst / ct;
         let up = eta[j] * f.cps + r[j] * st * f.sps;
         let zp = -r[j] * ct;
@@ -439,8 +438,8 @@ fn envelope_rates(
 }
 
 /// The strip loads c (-g) du ds and 1 / |(du, dz)| of a block, lane by lane (vectorised;
-/// lanes that are not loaded are not used).
-#[inline(never)]
+/// lanes that are not loaded are not used). Called through `simd::dispatch`.
+#[inline(always)]
 fn strip_loads(
     coef: &[f64; batch::LANES],
     g: &[f64; batch::LANES],
@@ -600,12 +599,15 @@ impl WheelRailContact {
         const L: usize = batch::LANES;
         let m = m.min(L);
         let t = &self.strips;
-        let e = envelope_rates(
-            f,
+        let (r, dr, d2r, eta) = (
             batch::block(&t.r, from),
             batch::block(&t.dr, from),
             batch::block(&t.d2r, from),
             batch::block(&t.eta, from),
+        );
+        let e = crate::simd::dispatch(
+            #[inline(always)]
+            || envelope_rates(f, r, dr, d2r, eta),
         );
         let (kw, inv_a, ds) = (
             batch::block(&t.kw, from),
@@ -636,7 +638,10 @@ impl WheelRailContact {
                 );
             }
         }
-        let (load, inv_l) = strip_loads(&coef, &g, du, dz, ds);
+        let (load, inv_l) = crate::simd::dispatch(
+            #[inline(always)]
+            || strip_loads(&coef, &g, du, dz, ds),
+        );
         for j in 0..m {
             if !(g[j] < 0.0 && du[j] > 0.0) {
                 runs.open = false;
@@ -850,5 +855,58 @@ mod tests {
             }
         }
         assert!(compared > 1000, "{compared}");
+    }
+
+    #[test]
+    fn dispatched_kernels_are_the_baseline_kernels_bit_for_bit() {
+        // The kernels run through `simd::dispatch` (AVX2 where this CPU has it) against the
+        // same calls held on the baseline instance (SSE2 on x86_64): the strip contact (the
+        // envelope rates, the loads, the node gaps) and the Hertz contact (the scan's node
+        // gaps) over shifts, yaws, depths and rolls on both sides, every patch the same to
+        // the last bit (Debug, as above). Element-wise IEEE arithmetic rounds each lane
+        // alike at any width, so the two must agree wherever the CPU runs them.
+        use crate::simd::{tests::with_level, Level};
+        let base = WheelRailContact::new(
+            &WheelProfile::s1002(),
+            &RailProfile::uic60(),
+            &ContactGeometry::default(),
+        )
+        .unwrap();
+        let mut compared = 0;
+        for model in [NormalModel::Strips, NormalModel::Hertz] {
+            let c = base.clone().with_normal_model(model);
+            let (mut dispatched, mut baseline) = (Patches::default(), Patches::default());
+            for iy in -24i32..=24 {
+                let y = iy as f64 * 0.41e-3;
+                for yaw in [-0.02, 0.0, 0.013] {
+                    let Some((rest, _, _)) = c.rigid_contact(y, yaw, 0.0, 0.0) else {
+                        continue;
+                    };
+                    for (m, depth) in [5e-6, 80e-6, 250e-6].into_iter().enumerate() {
+                        let pose = WheelsetPose {
+                            z: rest.z - depth,
+                            roll: rest.roll + [2e-3, 0.0, -3e-3][m],
+                            ..rest
+                        };
+                        for side in [Side::Left, Side::Right] {
+                            c.patches(side, &pose, -1e-5, &mut dispatched);
+                            with_level(Level::Baseline, || {
+                                c.patches(side, &pose, -1e-5, &mut baseline)
+                            });
+                            assert_eq!(
+                                format!("{:?}", dispatched.as_slice()),
+                                format!("{:?}", baseline.as_slice()),
+                                "{model:?} {pose:?} {side:?}"
+                            );
+                            compared += baseline.count;
+                        }
+                    }
+                }
+            }
+        }
+        assert!(compared > 500, "{compared}");
+        if !crate::simd::tests::avx2_available() {
+            eprintln!("no AVX2 on this CPU: both calls ran the baseline kernels");
+        }
     }
 }
