@@ -46,6 +46,13 @@ pub fn level() -> Level {
     l
 }
 
+/// Whether dispatched kernels run wider than the baseline (AVX2): for a kernel that pays
+/// only there, its caller keeps the baseline's own code elsewhere (the same bits).
+#[inline(always)]
+pub fn wide() -> bool {
+    level() > Level::Baseline
+}
+
 /// The level this CPU supports, less what `RAILWAGON_SIMD=baseline` rules out; cached.
 #[cold]
 #[inline(never)]

@@ -650,7 +650,38 @@ impl CreepSolver {
         // traction bound. Marching them together shares that work and gives the CPU two
         // independent dependency chains (the traction recursion is serial along a strip).
         let pairs = self.ny / 2;
-        for j in 0..pairs {
+        // With vectors wider than the baseline's (AVX2), blocks of `PAIR_LANES` pairs side
+        // by side (`fastsim_pairs`: each pair's operations in their order, so the same
+        // bits; their sums added here in the order of j); the rest one pair at a time.
+        let mut first = 0;
+        if crate::simd::wide() {
+            let grid = PairGrid {
+                a,
+                b,
+                dy,
+                nx: self.nx,
+                sx: xi * inv_l1,
+                phi,
+                inv_l3,
+                sy: eta * inv_l2,
+                sphi: phi * inv_l3,
+                bound_scale,
+                inv_a2,
+            };
+            while first + PAIR_LANES <= pairs {
+                let [sfx, sfy, smz, da] = crate::simd::dispatch(
+                    #[inline(always)]
+                    || fastsim_pairs(&grid, first),
+                );
+                for l in 0..PAIR_LANES {
+                    fx += sfx[l] * da[l];
+                    fy += sfy[l] * da[l];
+                    mz += smz[l] * da[l];
+                }
+                first += PAIR_LANES;
+            }
+        }
+        for j in first..pairs {
             let y = -b + (j as f64 + 0.5) * dy; // < 0; its mirror strip is at -y
             let v2 = (y / b) * (y / b);
             let half = a * (1.0 - v2).max(0.0).sqrt();
@@ -741,6 +772,103 @@ impl CreepSolver {
             spin_moment: mz,
         }
     }
+}
+
+/// Strip pairs marched side by side by [`CreepSolver::fastsim`] (one AVX2 vector).
+const PAIR_LANES: usize = 4;
+
+/// What the strip pairs of one FASTSIM call share.
+struct PairGrid {
+    /// Semi-axes, m, and the strip width, m.
+    a: f64,
+    b: f64,
+    dy: f64,
+    /// Cells per strip.
+    nx: usize,
+    /// xi / L1, the spin and 1 / L3, eta / L2 and phi / L3 (`fastsim`'s terms).
+    sx: f64,
+    phi: f64,
+    inv_l3: f64,
+    sy: f64,
+    sphi: f64,
+    /// The traction bound's scale, N/m^2, and 1 / a^2.
+    bound_scale: f64,
+    inv_a2: f64,
+}
+
+/// FASTSIM's strip pairs `j0 .. j0 + PAIR_LANES`, lane by lane: per lane the sums of p_x,
+/// p_y and x p_y - y p_x over both strips of the pair, and the cell area dx dy. Each lane
+/// runs the operations of `fastsim`'s pair loop in their order; the slip's scale is
+/// computed for every lane of a cell where any lane slips and applied where that lane's
+/// traction exceeds the bound, so every value has the pair loop's bits.
+#[inline(always)]
+fn fastsim_pairs(g: &PairGrid, j0: usize) -> [[f64; PAIR_LANES]; 4] {
+    const L: usize = PAIR_LANES;
+    let (a, b, dy) = (g.a, g.b, g.dy);
+    let (mut y, mut v2, mut half, mut dx) = ([0.0f64; L], [0.0; L], [0.0; L], [0.0; L]);
+    let (mut sx_lo, mut sx_hi) = ([0.0f64; L], [0.0; L]);
+    for l in 0..L {
+        y[l] = -b + ((j0 + l) as f64 + 0.5) * dy;
+        v2[l] = (y[l] / b) * (y[l] / b);
+        half[l] = a * (1.0 - v2[l]).max(0.0).sqrt();
+        dx[l] = 2.0 * half[l] / g.nx as f64;
+        sx_lo[l] = g.sx - g.phi * y[l] * g.inv_l3;
+        sx_hi[l] = g.sx + g.phi * y[l] * g.inv_l3;
+    }
+    let (sy, sphi) = (g.sy, g.sphi);
+    let (mut px_lo, mut py_lo, mut px_hi, mut py_hi) = ([0.0f64; L], [0.0; L], [0.0; L], [0.0; L]);
+    let (mut sfx, mut sfy, mut smz) = ([0.0f64; L], [0.0; L], [0.0; L]);
+    let (mut x, mut bound, mut bound2) = ([0.0f64; L], [0.0; L], [0.0; L]);
+    let (mut mag2_lo, mut mag2_hi) = ([0.0f64; L], [0.0; L]);
+    let mut x_prev = half;
+    let mut fi = 0.0f64;
+    for _ in 0..g.nx {
+        let c = fi + 0.5;
+        fi += 1.0;
+        for l in 0..L {
+            x[l] = half[l] - c * dx[l];
+            let step = x_prev[l] - x[l];
+            let dwy = (sy + sphi * 0.5 * (x_prev[l] + x[l])) * step;
+            px_lo[l] -= sx_lo[l] * step;
+            py_lo[l] -= dwy;
+            px_hi[l] -= sx_hi[l] * step;
+            py_hi[l] -= dwy;
+            bound[l] = g.bound_scale * (1.0 - v2[l] - x[l] * x[l] * g.inv_a2);
+            bound2[l] = bound[l] * bound[l];
+            mag2_lo[l] = px_lo[l] * px_lo[l] + py_lo[l] * py_lo[l];
+            mag2_hi[l] = px_hi[l] * px_hi[l] + py_hi[l] * py_hi[l];
+        }
+        let mut any_slip = false;
+        for l in 0..L {
+            any_slip |= (mag2_lo[l] > bound2[l]) | (mag2_hi[l] > bound2[l]);
+        }
+        if any_slip {
+            for l in 0..L {
+                // Slip: traction at the bound, along the would-be traction.
+                let limit = bound[l].max(0.0);
+                let (scale_lo, scale_hi) = (limit / mag2_lo[l].sqrt(), limit / mag2_hi[l].sqrt());
+                if mag2_lo[l] > bound2[l] {
+                    px_lo[l] *= scale_lo;
+                    py_lo[l] *= scale_lo;
+                }
+                if mag2_hi[l] > bound2[l] {
+                    px_hi[l] *= scale_hi;
+                    py_hi[l] *= scale_hi;
+                }
+            }
+        }
+        for l in 0..L {
+            sfx[l] += px_lo[l] + px_hi[l];
+            sfy[l] += py_lo[l] + py_hi[l];
+            smz[l] += x[l] * (py_lo[l] + py_hi[l]) - y[l] * (px_lo[l] - px_hi[l]);
+        }
+        x_prev = x;
+    }
+    let mut da = [0.0f64; L];
+    for l in 0..L {
+        da[l] = dx[l] * dy;
+    }
+    [sfx, sfy, smz, da]
 }
 
 /// Nodes of the table in ln(a/b), from a/b = 0.2 to 5 (beyond: FASTSIM itself; the wagon's
@@ -1254,6 +1382,39 @@ mod tests {
             let f = s.forces(a, b, G_STEEL, NU, MU, N, &cr(xi, 0.0, 0.0));
             assert!(rel(f.longitudinal, -lin.f11 * xi) < 0.02, "{a} {b} {f:?}");
         }
+    }
+
+    #[test]
+    fn fastsim_pair_lanes_are_the_pair_loop_bit_for_bit() {
+        // With AVX2, blocks of four strip pairs are marched side by side (`fastsim_pairs`);
+        // held on the baseline, every pair runs the one-pair loop. Both must give the same
+        // forces to the last bit: over grids with 0-5 blocks and a remainder (and odd ny,
+        // the middle strip), ellipses from 1:5 to 5:1, and creepages from full adhesion
+        // through partial slip to full sliding, with spin of both signs.
+        use crate::simd::{tests::with_level, Level};
+        let mut compared = 0;
+        for (nx, ny) in [(10, 10), (10, 16), (7, 9), (20, 20), (12, 41), (3, 2)] {
+            let s = CreepSolver::new(CreepModel::Fastsim, nx, ny).unwrap();
+            for (a, b) in [(6e-3, 5e-3), (2e-3, 1e-2), (1.1e-2, 2.2e-3)] {
+                for k in 0..40 {
+                    let t = k as f64 / 39.0;
+                    let xi = 3e-3 * (6.0 * t).sin() * 10f64.powf(-3.0 + 3.0 * t);
+                    let eta = -2e-3 * (4.0 * t).cos() * 10f64.powf(-2.5 + 2.5 * t);
+                    let phi = 2.0 * (t - 0.4) * 10f64.powf(-1.0 + t);
+                    let c = cr(xi, eta, phi);
+                    let dispatched = s.forces(a, b, G_STEEL, NU, MU, N, &c);
+                    let baseline =
+                        with_level(Level::Baseline, || s.forces(a, b, G_STEEL, NU, MU, N, &c));
+                    assert_eq!(
+                        format!("{dispatched:?}"),
+                        format!("{baseline:?}"),
+                        "{nx}x{ny} {a} {b} {c:?}"
+                    );
+                    compared += 1;
+                }
+            }
+        }
+        assert_eq!(compared, 6 * 3 * 40);
     }
 
     #[test]
