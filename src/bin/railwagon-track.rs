@@ -12,6 +12,7 @@
 //! it finer than a tenth of the shortest wavelength (0.14 m by default: dx <= 0.01 m) for a
 //! spline through the rows to follow it.
 
+use std::io::{self, BufWriter, Write};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -77,8 +78,35 @@ fn main() -> ExitCode {
             return ExitCode::FAILURE;
         }
     };
+    match write_track(
+        &simulation,
+        &p,
+        from,
+        dx,
+        ((to - from) / dx).round() as usize,
+    ) {
+        Ok(()) => ExitCode::SUCCESS,
+        // A reader that stops early (`| head`) closes the pipe: that ends the output, not an error.
+        Err(e) if e.kind() == io::ErrorKind::BrokenPipe => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("railwagon-track: writing the track: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+/// Writes the header and the `n + 1` rows from `from` in steps of `dx` (m) to stdout.
+fn write_track(
+    simulation: &Simulation,
+    p: &Parameters,
+    from: f64,
+    dx: f64,
+    n: usize,
+) -> io::Result<()> {
     let track = simulation.wagon().track();
-    println!(
+    let mut out = BufWriter::new(io::stdout().lock());
+    writeln!(
+        out,
         "# RailWagon's track: grade {}, rail_irregularity {}, seed {}, spectrum_unit {}, \
          amplitude_convention {}, fade_in_length {} m",
         p.grade,
@@ -87,13 +115,15 @@ fn main() -> ExitCode {
         p.spectrum_unit,
         p.amplitude_convention,
         p.fade_in_length
-    );
-    println!("# x, left z, right z, left y, right y (m), curvature (1/m), cant (m)");
-    let n = ((to - from) / dx).round() as usize;
+    )?;
+    writeln!(
+        out,
+        "# x, left z, right z, left y, right y (m), curvature (1/m), cant (m)"
+    )?;
     for k in 0..=n {
         let x = from + k as f64 * dx;
         let (l, r) = (track.rail(Side::Left, x), track.rail(Side::Right, x));
-        println!("{x:.6},{:e},{:e},{:e},{:e},0,0", l.z, r.z, l.y, r.y);
+        writeln!(out, "{x:.6},{:e},{:e},{:e},{:e},0,0", l.z, r.z, l.y, r.y)?;
     }
-    ExitCode::SUCCESS
+    out.flush()
 }

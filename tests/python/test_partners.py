@@ -230,6 +230,21 @@ def test_rail_geometry_fed_to_a_grade_0_wagon_is_the_wagon_on_that_track_file(
     assert np.all(e < 0.005)
 
 
+def test_railwagon_track_ends_quietly_when_its_reader_stops():
+    # `railwagon-track ... | head` closes the pipe after a line: the writer must end with
+    # exit code 0 and no panic (it panicked with "failed printing to stdout", code 101).
+    # 1e6 rows (about 60 MB) cannot fit the pipe's buffer, so the write fails after the close.
+    p = subprocess.Popen(["cargo", "run", "--quiet", "--bin", "railwagon-track", "--", "0",
+                          "1000", "0.001"], cwd=REPO, stdout=subprocess.PIPE,
+                         stderr=subprocess.PIPE)
+    first = p.stdout.readline()
+    p.stdout.close()
+    err = p.stderr.read()
+    assert p.wait() == 0, err.decode()
+    assert first.startswith(b"# RailWagon's track"), first
+    assert b"panicked" not in err, err.decode()
+
+
 def test_rail_geometry_plays_railwagons_own_psd_track(slave_factory, vrs, tmp_path):
     # RailWagon's synthetic track (grade 1, dissimilar, seed 1, 5 m fade-in) written by its
     # track module (src/bin/railwagon-track.rs, 1 cm rows: 14 on the shortest 0.14 m wave)
