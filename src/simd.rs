@@ -73,8 +73,10 @@ fn detect() -> Level {
     l
 }
 
-/// Runs `kernel` compiled for the best [`level`] of this CPU. `kernel` should be a call of
-/// an `#[inline(always)]` function, so that its body is compiled into each instance.
+/// Runs `kernel` compiled for the best [`level`] of this CPU. Call it as
+/// `dispatch(#[inline(always)] || f(..))` with `f` itself `#[inline(always)]`, so that the
+/// kernel's body is compiled into each instance (without the closure's attribute LLVM kept
+/// the closure out of line, and both instances called the same baseline code).
 #[inline(always)]
 pub fn dispatch<R>(kernel: impl FnOnce() -> R) -> R {
     #[cfg(target_arch = "x86_64")]
