@@ -107,7 +107,7 @@ def _config(a):
 
 def cmd_study(a, quick=False):
     from .fmu import fmu_hash
-    from .report import mean_ratio, report, safe_speed_table
+    from .report import differs, mean_ratio, report, safe_speed_table
     from .store import Store
     from .study import RAIL_NAMES, plan, run_study
 
@@ -154,6 +154,13 @@ def cmd_study(a, quick=False):
         m, n = mean_ratio(cfg, agg, r)
         if m is not None:
             print(f"mean FRA / simulated, {RAIL_NAMES[r]}: {m:.2f} over {n} grade(s) (the paper: about 0.75)")
+    if differs(cfg, agg):
+        print("conservative (the highest tested speed with no trip at or below it; report.md has the table):")
+        print("\n".join(safe_speed_table(cfg, agg, tested=True)))
+        for r in cfg.rails:
+            m, n = mean_ratio(cfg, agg, r, tested=True)
+            if m is not None:
+                print(f"mean FRA / simulated, conservative, {RAIL_NAMES[r]}: {m:.2f} over {n} grade(s)")
     nm = sum(len(d["nonmonotone"]) for d in agg.values())
     print(f"non-monotone cases: {nm} (listed in {out / 'report.md'})")
     print(f"figures: {', '.join(os.path.basename(p) for p in paths)} in {out}")

@@ -26,8 +26,19 @@ def fra_speed(grade):
     return FRA_MPH[grade] * MPH
 
 
+def _stats(vals, above, below, missing):
+    d = {"n": len(vals), "missing": missing, "values": [float(v) for v in vals],
+         "above": above, "below": below}
+    if len(vals):
+        d["median"] = float(np.median(vals))
+        d["lo90"], d["hi90"] = (float(v) for v in np.percentile(vals, [5, 95]))
+    return d
+
+
 def aggregate(cfg, index, model):
-    """{(grade, rail, set): dict(median, lo90, hi90, n, above, below, values, nonmonotone, missing)}."""
+    """{(grade, rail, set): dict(median, lo90, hi90, n, above, below, values, nonmonotone, missing,
+    tested)}: the bisection's limits over the seeds, and in `tested` the same statistics of the
+    conservative limits (`SearchResult.tested_safe`, `lo` where the lowest tested speed trips)."""
     res = evaluate(cfg, index, model)
     out = {}
     for g in cfg.grades:
@@ -35,14 +46,13 @@ def aggregate(cfg, index, model):
             for cs in cfg.sets:
                 rs = [(s, res[(g, r, s, cs)]) for s in cfg.seeds]
                 done = [(s, x) for s, x in rs if x is not None]
-                vals = np.array([x.safe for _, x in done], float)
-                d = {"n": len(done), "missing": len(rs) - len(done), "values": vals.tolist(),
-                     "above": sum(x.censored == "above" for _, x in done),
-                     "below": sum(x.censored == "below" for _, x in done),
-                     "nonmonotone": [(s, x.safe, x.nonmonotone) for s, x in done if x.nonmonotone]}
-                if len(vals):
-                    d["median"] = float(np.median(vals))
-                    d["lo90"], d["hi90"] = (float(v) for v in np.percentile(vals, [5, 95]))
+                missing = len(rs) - len(done)
+                d = _stats([x.safe for _, x in done], sum(x.censored == "above" for _, x in done),
+                           sum(x.censored == "below" for _, x in done), missing)
+                d["nonmonotone"] = [(s, x.safe, x.nonmonotone) for s, x in done if x.nonmonotone]
+                tested = [cfg.lo if x.tested_safe is None else x.tested_safe for _, x in done]
+                d["tested"] = _stats(tested, sum(x.first_trip is None for _, x in done),
+                                     sum(x.tested_safe is None for _, x in done), missing)
                 out[(g, r, cs)] = d
     return out
 
@@ -64,18 +74,24 @@ def _fmt(d, cfg):
     return text
 
 
-def safe_speed_table(cfg, agg, cset="paper"):
-    """Markdown table: safe speed per grade and rail case against the FRA class speeds."""
+def _pick(d, tested):
+    return d["tested"] if tested else d
+
+
+def safe_speed_table(cfg, agg, cset="paper", tested=False):
+    """Markdown table: safe speed per grade and rail case against the FRA class speeds (with
+    `tested`, the conservative limits: no trip at any tested speed at or below)."""
     head = "| grade | FRA class speed mph (m/s) |"
     sep = "|---|---|"
+    what = "no trip at or below, m/s" if tested else "safe speed m/s"
     for r in cfg.rails:
-        head += f" {RAIL_NAMES[r]}: safe speed m/s, median [90 %] | FRA / simulated |"
+        head += f" {RAIL_NAMES[r]}: {what}, median [90 %] | FRA / simulated |"
         sep += "---|---|"
     lines = [head, sep]
     for g in cfg.grades:
         line = f"| {g} | {FRA_MPH[g]} ({fra_speed(g):.1f}) |"
         for r in cfg.rails:
-            d = agg[(g, r, cset)]
+            d = _pick(agg[(g, r, cset)], tested)
             ratio = "-"
             if d.get("n"):
                 ratio = f"{fra_speed(g) / d['median']:.2f}"
@@ -86,23 +102,36 @@ def safe_speed_table(cfg, agg, cset="paper"):
     return lines
 
 
+def _median_text(d, cfg):
+    text = _fmt(d, cfg).split(" [")[0]
+    t = _fmt(d["tested"], cfg).split(" [")[0]
+    return text if t == text else f"{text} ({t})"
+
+
 def criteria_table(cfg, agg):
-    """Markdown table: median safe speed of every criterion set, per grade and rail case."""
+    """Markdown table: median safe speed of every criterion set, per grade and rail case, with
+    the conservative median in brackets where it is lower."""
     head = "| grade | rail |" + "".join(f" {cs} |" for cs in cfg.sets)
     lines = [head, "|---|---|" + "---|" * len(cfg.sets)]
     for g in cfg.grades:
         for r in cfg.rails:
             lines.append(f"| {g} | {RAIL_NAMES[r]} |" + "".join(
-                f" {_fmt(agg[(g, r, cs)], cfg).split(' [')[0]} |"
-                for cs in cfg.sets))
+                f" {_median_text(agg[(g, r, cs)], cfg)} |" for cs in cfg.sets))
     return lines
 
 
-def mean_ratio(cfg, agg, rail, cset="paper"):
+def mean_ratio(cfg, agg, rail, cset="paper", tested=False):
     """Mean of FRA / simulated over the grades whose median is below the search bound."""
-    rs = [fra_speed(g) / agg[(g, rail, cset)]["median"] for g in cfg.grades
-          if agg[(g, rail, cset)].get("n") and agg[(g, rail, cset)]["median"] < cfg.hi - 1e-9]
+    ds = [(g, _pick(agg[(g, rail, cset)], tested)) for g in cfg.grades]
+    rs = [fra_speed(g) / d["median"] for g, d in ds
+          if d.get("n") and d["median"] < cfg.hi - 1e-9]
     return (float(np.mean(rs)), len(rs)) if rs else (None, 0)
+
+
+def differs(cfg, agg, cset="paper"):
+    """True when some seed's conservative limit of `cset` is below its bisection limit."""
+    return any(d["tested"]["values"] != d["values"]
+               for (g, r, cs), d in agg.items() if cs == cset)
 
 
 # --- figures
@@ -224,8 +253,26 @@ def report(cfg, store, model, outdir, timing_lines=()):
             md.append(f"Mean FRA / simulated, {RAIL_NAMES[r]} rails, over the {n} grade(s) with a "
                       f"limit below {cfg.hi:g} m/s: {m:.2f} (the paper: about 0.75).")
     md.append("")
+    if differs(cfg, agg):
+        md.append("### The same, conservative: the highest tested speed with no trip at or below it")
+        md.append("")
+        md.append("Where the verdict is not monotone in speed (below), a speed under the bisection's "
+                  "limit trips; this table takes, per seed, the highest speed with every tested speed "
+                  "at or below it safe (over every stored run of the cell: probes, checks, grid).")
+        md.append("")
+        md += safe_speed_table(cfg, agg, tested=True)
+        md.append("")
+        for r in cfg.rails:
+            m, n = mean_ratio(cfg, agg, r, tested=True)
+            if m is not None:
+                md.append(f"Mean FRA / simulated, conservative, {RAIL_NAMES[r]} rails, over {n} "
+                          f"grade(s): {m:.2f}.")
+        md.append("")
     if cfg.bisection:
         md.append("## Median safe speed of each criterion set (m/s)")
+        md.append("")
+        md.append("In brackets, where lower: the median of the conservative limits (no trip at or "
+                  "below, among the tested speeds).")
         md.append("")
         md += criteria_table(cfg, agg)
         md.append("")

@@ -23,6 +23,12 @@ class SearchResult:
     censored: str  # "", "above" (safe at hi), "below" (unsafe at lo)
     nonmonotone: list = field(default_factory=list)  # speeds below `safe` found unsafe
     probes: list = field(default_factory=list)  # (speed, unsafe) in probe order
+    # From every stored run of the cell (the study's `evaluate`): the lowest speed that trips,
+    # None when none does, and the conservative limit: the highest tested speed with no trip at
+    # or below it, at most `safe` (None when the lowest tested speed trips). Where the verdict is
+    # monotone that is `safe`; where it is not, it is lower.
+    first_trip: float | None = None
+    tested_safe: float | None = None
 
 
 def safe_speed_search(lo=5.0, hi=150.0, tol=1.0, checks=2):

@@ -97,7 +97,9 @@ def evaluate(cfg, runs_index, model):
 
     Returns {(grade, rail, seed, set): SearchResult or None when incomplete}. Non-monotone
     speeds are those the search's own check found plus every other stored run of that cell
-    below the safe speed that is unsafe for the set.
+    below the safe speed that is unsafe for the set. `first_trip` and `tested_safe` (the
+    conservative limit: the highest tested speed with no trip at or below it) are taken over
+    every stored run of the cell that decides the set (the grid's, other sets' probes).
     """
     out = {}
     for cell in cfg.cells():
@@ -117,8 +119,28 @@ def evaluate(cfg, runs_index, model):
                 extra = [run["speed"] for run in cell_runs
                          if run["speed"] < res.safe - 1e-9 and criteria.unsafe(run, cset) is True]
                 res.nonmonotone = sorted({round(v, 6) for v in res.nonmonotone} | {round(v, 6) for v in extra})
+            if res is not None:
+                res.first_trip, tested = tested_limit(cell_runs, cset)
+                # Other sets' probes inside the bisection's bracket may be safe above its limit:
+                # the conservative limit is never above the bisection's (stored speeds are
+                # rounded to 1e-6 m/s, the search's are not: the same speed within that).
+                res.tested_safe = None if tested is None else \
+                    res.safe if tested > res.safe - 2e-6 else tested
             out[(g, r, s, cset)] = res
     return out
+
+
+def tested_limit(cell_runs, cset):
+    """(lowest speed of `cell_runs` that is unsafe for `cset` or None, highest speed that is safe
+    with every decided run at or below it safe, or None when the lowest decided speed trips)."""
+    decided = [(run["speed"], v) for run in cell_runs
+               if (v := criteria.unsafe(run, cset)) is not None]
+    trips = [speed for speed, v in decided if v]
+    safe = [speed for speed, v in decided if not v]
+    if not trips:
+        return None, max(safe, default=None)
+    first = min(trips)
+    return first, max((speed for speed in safe if speed < first), default=None)
 
 
 def make_client(scheduler=None, workers=None):

@@ -84,6 +84,41 @@ def test_criterion_sets_follow_the_paper():
     assert all(criteria.unsafe({**row, "status": "derailed"}, s) for s in criteria.SETS)
 
 
+
+def test_a_trip_below_the_bisection_limit_gives_the_conservative_limit():
+    # A synthetic cell whose Nadal verdict is unsafe above 60 m/s and in a pocket at 30-32 m/s
+    # that the bisection (150, 77.5, 41.25, ...) never probes; a grid run at 31 m/s finds it.
+    # The bisection's limit stays near 60, the conservative limit is the highest tested speed
+    # with no trip at or below it: 20 m/s (the other grid run), the first trip 31 m/s. The paper's
+    # set (unloading above 80 m/s) is monotone: its conservative limit is the bisection's.
+    from railwagon.report import aggregate, criteria_table, differs, safe_speed_table
+    from railwagon.study import Search
+    cfg = StudyConfig(grades=[1], rails=[2], seeds=[1], sets=["paper", "nadal"], tol=1.0, checks=2)
+    model, cell = "synthetic", (1, 2, 1)
+
+    def row(v):
+        return {"speed": v, "grade": 1, "rail": 2, "seed": 1, "status": "ok", "complete": 1,
+                "max_unloading": 0.7 if v > 80 else 0.1,
+                **{c: 0 for c in criteria.CRITERIA}, "nadal": int(v > 60 or 30 <= v <= 32)}
+
+    index = {cfg.key(model, *cell, v): row(v) for v in (20.0, 31.0)}
+    for cset in cfg.sets:
+        search = Search(cell, cset, cfg)
+        while not search.done:
+            index[cfg.key(model, *cell, search.speed)] = row(search.speed)
+            search.send(criteria.unsafe(row(search.speed), cset))
+    res = evaluate(cfg, index, model)
+    nadal, paper = res[(*cell, "nadal")], res[(*cell, "paper")]
+    assert 59.0 <= nadal.safe <= 60.0 and 31.0 in nadal.nonmonotone
+    assert (nadal.first_trip, nadal.tested_safe) == (31.0, 20.0)
+    assert (paper.first_trip, paper.tested_safe) == (paper.unsafe, paper.safe)
+    assert 79.0 <= paper.safe <= 80.0
+    agg = aggregate(cfg, index, model)
+    assert agg[(1, 2, "nadal")]["tested"]["median"] == 20.0
+    assert differs(cfg, agg, "nadal") and not differs(cfg, agg, "paper")
+    assert f"{nadal.safe:.1f} (20.0)" in "\n".join(criteria_table(cfg, agg))
+    assert "| 1 | 15 (6.7) | 20.0 |" in "\n".join(safe_speed_table(cfg, agg, "nadal", tested=True))
+
 # --- the FMU runner
 
 def test_runner_records_a_derailment_as_a_result_and_reuses_its_instance(fmu_path, tmp_path):
