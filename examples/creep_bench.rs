@@ -118,6 +118,10 @@ fn describe(s: &CreepSolver, reference: &CreepForce, case: &(f64, f64, Creepage)
 }
 
 fn main() {
+    if std::env::args().nth(1).as_deref() == Some("table") {
+        table_on_the_wagon_grid();
+        return;
+    }
     let mut all = Vec::new();
     let mut no_spin = Vec::new();
     for &(a, b) in &PATCHES {
@@ -303,5 +307,69 @@ fn main() {
             f.spin_moment / (MU * N * c),
             p.spin_moment / (MU * N * c)
         );
+    }
+}
+
+/// `creep_model` 3 on the wagon's grid (FASTSIM 10 x 10, as `Simulation` builds it): its
+/// build time and size, its cost per call against FASTSIM 10 x 10 where the closed-form
+/// full-adhesion case serves (normalised creepages up to 0.05) and where it declines (0.1 to
+/// 1.2: the test's cost on top of FASTSIM), and its deviation from FASTSIM (issue 14,
+/// docs/performance.md, session 9). `cargo run --release --example creep_bench table`.
+fn table_on_the_wagon_grid() {
+    let t0 = Instant::now();
+    let table = CreepSolver::new(CreepModel::FastsimTable, DEFAULT_NX, DEFAULT_NY).expect("grid");
+    let build = t0.elapsed().as_secs_f64();
+    let fastsim = CreepSolver::new(CreepModel::Fastsim, DEFAULT_NX, DEFAULT_NY).expect("grid");
+    println!("{table:?}: built in {:.1} us", build * 1e6);
+    // a/b of the wagon's tread patches (0.5 to 3, examples/creep_range.rs).
+    let patches = [(3e-3, 6e-3), (5e-3, 5e-3), (7e-3, 3.1e-3), (8e-3, 2.7e-3)];
+    let sweep = |levels: &[f64]| {
+        let mut cases = Vec::new();
+        for &(a, b) in &patches {
+            let k = kalker_coefficients(a / b, NU);
+            let c = f64::sqrt(a * b);
+            let unit = MU * N / (G * c * c);
+            for &x in levels {
+                for &l in levels {
+                    for &s in levels {
+                        cases.push((
+                            a,
+                            b,
+                            Creepage {
+                                longitudinal: x * unit / k.c11,
+                                lateral: l * unit / k.c22,
+                                spin: s * unit / (c * k.c23),
+                            },
+                        ));
+                    }
+                }
+            }
+        }
+        cases
+    };
+    let adhesion = sweep(&[-0.03, -0.021, -0.012, -0.004, 0.0, 0.006, 0.015, 0.025]);
+    let slip = sweep(&[-1.2, -0.7, -0.35, -0.15, 0.1, 0.25, 0.5, 0.9]);
+    for (name, cases) in [("in full adhesion", &adhesion), ("slipping", &slip)] {
+        let served = cases
+            .iter()
+            .filter(|(a, b, c)| table.in_full_adhesion(*a, *b, G, NU, MU, N, c))
+            .count();
+        let reference: Vec<CreepForce> = cases
+            .iter()
+            .map(|(a, b, c)| eval(&fastsim, *a, *b, c))
+            .collect();
+        let (max, _, _) = deviation(&table, &reference, cases);
+        println!(
+            "{name}: {} cases, {served} in closed form, max |dF| / (mu N) against FASTSIM {max:.1e}",
+            cases.len()
+        );
+        for round in 0..3 {
+            let tf = time_per_call(&fastsim, cases);
+            let tt = time_per_call(&table, cases);
+            println!(
+                "  round {round}: FASTSIM {:.3} us/call cpu ({:.3} wall), creep_model 3 {:.3} us/call cpu ({:.3} wall)",
+                tf.1, tf.0, tt.1, tt.0
+            );
+        }
     }
 }

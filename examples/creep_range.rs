@@ -32,6 +32,8 @@ struct Stats {
     max_err: f64,
     sum_err2: f64,
     max_err_case: String,
+    /// Patches the closed-form full-adhesion case serves (`creep_model` 3).
+    adhering: usize,
 }
 
 fn widen(r: &mut (f64, f64), x: f64, first: bool) {
@@ -43,8 +45,9 @@ fn widen(r: &mut (f64, f64), x: f64, first: bool) {
 }
 
 impl Stats {
-    fn add(&mut self, ratio: f64, nu: [f64; 3], err: f64, case: String) {
+    fn add(&mut self, ratio: f64, nu: [f64; 3], err: f64, adhering: bool, case: String) {
         let first = self.n == 0;
+        self.adhering += usize::from(adhering);
         widen(&mut self.ratio, ratio, first);
         widen(&mut self.nu_x, nu[0], first);
         widen(&mut self.nu_y, nu[1], first);
@@ -64,7 +67,8 @@ impl Stats {
         }
         println!(
             "  {name}: {} patches; a/b {:.3}..{:.3}; nu_x {:.3}..{:.3}; nu_y + nu_s {:.3}..{:.3}; \
-             nu_s {:.3}..{:.3}; table error / (mu N): max {:.4}, rms {:.4} (worst: {})",
+             nu_s {:.3}..{:.3}; in full adhesion (closed form): {:.1} %; error of creep_model 3 / (mu N): \
+             max {:.2e}, rms {:.2e} (worst: {})",
             self.n,
             self.ratio.0,
             self.ratio.1,
@@ -74,6 +78,7 @@ impl Stats {
             self.nu_y.1,
             self.nu_s.0,
             self.nu_s.1,
+            100.0 * self.adhering as f64 / self.n as f64,
             self.max_err,
             (self.sum_err2 / self.n as f64).sqrt(),
             self.max_err_case
@@ -186,11 +191,12 @@ fn main() {
                         f.lateral,
                         ft.lateral
                     );
-                    all.add(a / b, [nu_x, nu_y, nu_s], err, case.clone());
+                    let adhering = table.in_full_adhesion(a, b, g, nu_p, mu, n, &xi);
+                    all.add(a / b, [nu_x, nu_y, nu_s], err, adhering, case.clone());
                     if p.contact_angle.abs() < 0.2 {
-                        tread.add(a / b, [nu_x, nu_y, nu_s], err, case);
+                        tread.add(a / b, [nu_x, nu_y, nu_s], err, adhering, case);
                     } else {
-                        flange.add(a / b, [nu_x, nu_y, nu_s], err, case);
+                        flange.add(a / b, [nu_x, nu_y, nu_s], err, adhering, case);
                     }
                 }
             }

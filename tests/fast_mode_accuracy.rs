@@ -1,15 +1,16 @@
 //! The faster creep option against the reference (issue 14, docs/performance.md): the same run
-//! with `creep_model` = 3 (tabulated FASTSIM) and = 1 (FASTSIM per patch, the reference and
-//! the default). The issue's constraint for a fast *default* is every maximum within 1 % and
-//! every verdict the same over grade 1 and 4, similar and dissimilar, 40 and 100 m/s, 200 m
-//! each (the ignored test `tabulated_creep_against_fastsim_over_the_study_cases`, run by
-//! `scripts/accuracy-table`, prints that table). The table (FASTSIM itself beyond a normalised
-//! creepage of 1.2) keeps the verdicts and their first trip times (within 1 ms) and the maxima
-//! within 0.3 % except where flange impacts set them: 1.8 % at 100 m/s on grade 1 dissimilar.
-//! So FASTSIM stays the default and the speed-ups of the default are those that keep its bits
-//! (`tests/rail_flexibility.rs` pins them). The noise
+//! with `creep_model` = 3 and = 1 (FASTSIM per patch, the reference and the default). The
+//! issue's constraint for a fast *default* is every maximum within 1 % and every verdict the
+//! same over grade 1 and 4, similar and dissimilar, 40 and 100 m/s, 200 m each (the ignored
+//! test `tabulated_creep_against_fastsim_over_the_study_cases`, run by
+//! `scripts/accuracy-table`, prints that table). Until session 9 `creep_model` 3 interpolated a
+//! table of FASTSIM results and missed the maxima by up to 26 % (a force-law change of 1e-4 of
+//! mu N already moves a maximum by 1.65 %); since then it is FASTSIM with its full-adhesion
+//! case in closed form, FASTSIM's force to round-off, and holds every maximum to 0.00 % except
+//! in the case that round-off alone moves (100 m/s grade 1 dissimilar), where only the
+//! verdicts are asserted. FASTSIM stays the default (the integrator decides). The noise
 //! floor of the comparison, the reference against itself with mu changed in its last bits,
-//! is the ignored test `round_off_sensitivity_of_the_maxima`: 0.00 % everywhere.
+//! is the ignored test `round_off_sensitivity_of_the_maxima`.
 //!
 //! The fast Newton iteration (`newton_mode` = 1, the quadratic predictor, src/model/newmark.rs)
 //! against the reference iteration (`newton_mode` = 2) over the same cases is the ignored test
@@ -370,7 +371,8 @@ fn bounded_newton_against_the_reference_over_the_study_cases() {
 
 #[test]
 fn fastsim_stays_the_default() {
-    // The table failed the 1 % comparison (module doc), so it is not the default.
+    // The default is the integrator's decision (module doc: `creep_model` 3 now holds the
+    // comparison); until it is changed, FASTSIM per patch stays.
     assert_eq!(Parameters::default().creep_model, CREEP_FASTSIM);
 }
 
@@ -383,34 +385,60 @@ fn verdict_failures(failures: Vec<String>) -> Vec<String> {
 }
 
 #[test]
-fn tabulated_creep_keeps_the_verdicts_on_a_short_run() {
-    // 100 m/s, grade 1, dissimilar, the first 170 m: Nadal, Weinstock, British and China trip
-    // at 1.64 s (164 m) with either model (the study case's first flange impacts). Maxima are
-    // printed, not asserted (they differ by up to 1.8 % here, module doc).
+fn tabulated_creep_keeps_maxima_and_verdicts_on_a_short_run() {
+    // The benchmark's case (40 m/s, grade 4, dissimilar), 100 m: the wheel unloads fully
+    // (dP/P0 = 1) and British trips at 1.27 s; `creep_model` 3 (the closed-form full-adhesion
+    // case, 60 % of the tread patches of this run, examples/creep_range.rs) must give
+    // FASTSIM's maxima within 1 % and the same verdicts and first trip times.
     header();
-    let failures = verdict_failures(compare(100.0, 1, 2, 170.0));
+    let failures = compare(40.0, 4, 2, 100.0);
     assert!(failures.is_empty(), "{failures:#?}");
 }
 
 #[test]
-#[ignore = "16 runs of 200 m, several minutes; scripts/accuracy-table"]
+#[ignore = "24 runs of 200 m, about a minute; scripts/accuracy-table"]
 fn tabulated_creep_against_fastsim_over_the_study_cases() {
-    // Prints the issue's table; asserts what the table holds (the verdicts), since the
-    // maxima are known to miss the 1 % (module doc, docs/performance.md).
+    // The issue's table for `creep_model` 3 against FASTSIM, with the rule of
+    // `newton_table_against_the_reference`: every maximum within 1 % and every verdict and
+    // first trip time the same, except that a case whose reference moves beyond 1 % under a
+    // round-off change of mu (0.5 (1 + 4 eps)) asserts only its verdicts (measured, session
+    // 9: the closed-form full-adhesion case is FASTSIM's force to round-off, and the maxima
+    // hold to 0.00 % everywhere but the chaotic 100 m/s grade 1 dissimilar case).
     header();
     let mut failures = Vec::new();
+    let mut chaotic = Vec::new();
     for grade in [1, 4] {
         for irregularity in [1, 2] {
             for speed in [40.0, 100.0] {
-                failures.extend(compare(speed, grade, irregularity, 200.0));
+                let reference = run(CREEP_FASTSIM, speed, grade, irregularity, 200.0);
+                let compare = |summary: &Summary| {
+                    compare_summaries(summary, &reference, speed, grade, irregularity, 200.0)
+                };
+                let found = compare(&run(CREEP_FASTSIM_TABLE, speed, grade, irregularity, 200.0));
+                let noise = compare(&run_with(
+                    CREEP_FASTSIM,
+                    speed,
+                    grade,
+                    irregularity,
+                    200.0,
+                    0.5 * (1.0 + 4.0 * f64::EPSILON),
+                ));
+                if maxima_failures(&noise).is_empty() {
+                    failures.extend(found);
+                } else {
+                    chaotic.extend(maxima_failures(&noise));
+                    for f in maxima_failures(&found) {
+                        println!("beyond 1 % in a chaotic case: {f}");
+                    }
+                    failures.extend(verdict_failures(found));
+                }
             }
         }
     }
-    for f in &failures {
-        println!("beyond 1 %: {f}");
+    for c in &chaotic {
+        println!("round-off alone moves: {c}");
     }
-    let verdicts = verdict_failures(failures);
-    assert!(verdicts.is_empty(), "{verdicts:#?}");
+    assert!(failures.is_empty(), "{failures:#?}");
 }
 
 #[test]

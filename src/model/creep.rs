@@ -457,12 +457,13 @@ pub enum CreepModel {
     /// it under large spin combined with lateral creepage (docs/creep.md). The spin moment is
     /// Kalker's linear one scaled by Polach's saturation.
     Polach,
-    /// FASTSIM results tabulated once over the normalised problem (a/b and the three
-    /// normalised creepages, see [`FastsimTable`]) and interpolated multilinearly, where
-    /// every normalised creepage is within 1.2 and 0.2 <= a/b <= 5 (the wagon's tread
-    /// patches); FASTSIM itself beyond (flange patches, large creepage). Built by FASTSIM on
-    /// the solver's grid once per process. Deviation measured in docs/creep.md and, over the
-    /// wagon's runs, docs/performance.md.
+    /// FASTSIM with its full-adhesion case in closed form: where no cell of the grid slips,
+    /// FASTSIM's force is linear in the creepages, and the grid's constants (tabulated once
+    /// per solver, see [`FastsimTable`]) give it, and the test that no cell slips, without
+    /// the march: the same force as [`CreepModel::Fastsim`] to round-off, everywhere. As soon
+    /// as a cell slips, FASTSIM itself runs. (Until session 9 this model interpolated a
+    /// table of FASTSIM results; that missed the reference's maxima by up to 26 %, measured
+    /// in docs/performance.md.)
     FastsimTable,
 }
 
@@ -535,7 +536,7 @@ impl CreepSolver {
             table: None,
         };
         if model == CreepModel::FastsimTable {
-            solver.table = Some(shared_table(&solver));
+            solver.table = Some(Arc::new(FastsimTable::build(&solver)));
         }
         Ok(solver)
     }
@@ -589,10 +590,9 @@ impl CreepSolver {
                 self.fastsim(a, b, shear_modulus, &k, mu, normal_force, creepage)
             }
             CreepModel::Polach => polach(a, b, shear_modulus, &k, mu, normal_force, creepage),
-            // The table where the creep curve is nearly straight (every normalised creepage
-            // within TABLE_LINEAR_NU: the tread patches), FASTSIM itself beyond (flange
-            // patches, large creepage), where multilinear cells in t miss by up to 2 % of
-            // mu N and the wagon's flange impacts would inherit that (docs/performance.md).
+            // FASTSIM's full-adhesion case in closed form (exactly FASTSIM's force, to
+            // round-off), FASTSIM itself as soon as a cell slips (docs/performance.md,
+            // session 9).
             CreepModel::FastsimTable => self
                 .table
                 .as_ref()
@@ -600,6 +600,36 @@ impl CreepSolver {
                 .unwrap_or_else(|| {
                     self.fastsim(a, b, shear_modulus, &k, mu, normal_force, creepage)
                 }),
+        }
+    }
+
+    /// Whether [`CreepModel::FastsimTable`] serves this patch in closed form (no cell of the
+    /// grid slips: FASTSIM's full-adhesion case); false for the other models and for an empty
+    /// patch. For benchmarks and diagnostics (examples/creep_range.rs counts the share).
+    #[allow(clippy::too_many_arguments)]
+    pub fn in_full_adhesion(
+        &self,
+        a: f64,
+        b: f64,
+        shear_modulus: f64,
+        poisson_ratio: f64,
+        mu: f64,
+        normal_force: f64,
+        creepage: &Creepage,
+    ) -> bool {
+        let valid = a > 0.0
+            && b > 0.0
+            && normal_force > 0.0
+            && mu > 0.0
+            && shear_modulus > 0.0
+            && (a * b * normal_force * mu * shear_modulus).is_finite();
+        match self.table.as_ref() {
+            Some(t) if valid => {
+                let k = kalker_coefficients(a / b, poisson_ratio);
+                t.forces(a, b, shear_modulus, &k, mu, normal_force, creepage)
+                    .is_some()
+            }
+            _ => false,
         }
     }
 
@@ -871,168 +901,122 @@ fn fastsim_pairs(g: &PairGrid, j0: usize) -> [[f64; PAIR_LANES]; 4] {
     [sfx, sfy, smz, da]
 }
 
-/// Nodes of the table in ln(a/b), from a/b = 0.2 to 5 (beyond: FASTSIM itself; the wagon's
-/// tread patches lie within, its flange patches reach a/b = 18.6, examples/creep_range.rs).
-const TABLE_RATIO_NODES: usize = 9;
-const TABLE_LN_RATIO_MIN: f64 = -1.609_437_912_434_100_3; // ln 0.2
-const TABLE_LN_RATIO_MAX: f64 = 1.609_437_912_434_100_3; // ln 5
-/// Cells whose nodes both lie within this normalised creepage get weights linear in nu: the
-/// creep curve is nearly straight there in nu (not in t), and the wagon's tread patches live
-/// there (|nu| < 0.15, examples/creep_range.rs): weights linear in t put 8 % errors on their
-/// lateral force at nu = 0.06.
-const TABLE_LINEAR_NU: f64 = 1.2;
-/// Nodes per normalised creepage (odd, so that zero creepage is a node).
-const TABLE_CREEP_NODES: usize = 25;
-/// Scale S of the creepage map (see [`table_nu_of_t`]), t in [-1, 1]: nodes are dense where
-/// the creep curve bends (|nu| < 3) and reach full sliding (t = +-1) at finite cost.
-const TABLE_CREEP_SCALE: f64 = 2.0;
-/// Shape of the creepage map near zero (see [`table_nu_of_t`]).
-const TABLE_CREEP_EPS: f64 = 0.1;
-/// Normalised creepage used for the nodes t = +-1 (full sliding).
-const TABLE_CREEP_INFINITY: f64 = 1e6;
+/// Cells of the full-adhesion test checked between two looks at the result (the test stops at
+/// the first block with a slipping cell; the cells most likely to slip come first).
+const ADHESION_BLOCK: usize = 8;
 
-/// FASTSIM over the normalised problem.
+/// FASTSIM's grid constants for the case where no cell slips (`CreepModel::FastsimTable`).
 ///
-/// With c = sqrt(ab) and the normalised creepages
+/// In the normalised problem (coordinates x' = x/a, v = y/b on the unit disc; normalised
+/// creepages nu_x = G c^2 C11 xi_x / (mu N), nu_y = G c^2 C22 xi_y / (mu N), nu_s = G c^3 C23
+/// phi / (mu N), c = sqrt(ab), r = a/b; tractions in units of mu N / (ab)), a cell at (x', v)
+/// of a strip of half-length h = sqrt(1 - v^2) that FASTSIM has marched from the leading
+/// edge without slipping holds the would-be traction (the rigid slip integrated exactly,
+/// d = h - x', e = (h^2 - x'^2) / 2, from L1 = L2 = 8a/(3 G C), L3 = pi a sqrt(a/b)/(4 G C23)):
 ///
 /// ```text
-///   nu_x = G c^2 C11 xi_x / (mu N),  nu_y = G c^2 C22 xi_y / (mu N),
-///   nu_s = G c^3 C23 phi / (mu N),
+///   p_x = -(3/8) nu_x d + (4/pi) (nu_s / r) v d,    p_y = -(3/8) nu_y d - (4/pi) nu_s e
 /// ```
 ///
-/// FASTSIM's recursion in the coordinates (x/a, y/b) depends only on a/b and (nu_x, nu_y,
-/// nu_s): F / (mu N) and M_z / (mu N c) are functions of these four numbers alone (G, nu,
-/// mu, N and the size of the patch drop out). The table holds them on nodes in ln(a/b) and,
-/// per creepage axis, in a compressed coordinate t (`table_nu_of_t`; the lateral axis
-/// is nu_y + nu_s), and interpolates multilinearly: a convex combination of forces of
-/// magnitude <= mu N, so |F| <= mu N still holds, and the symmetric nodes keep F odd.
-#[derive(Clone)]
+/// and FASTSIM slips there when |p| exceeds its bound (1 - v^2 - x'^2) / P (P: the grid's
+/// pressure sum). If no cell slips, FASTSIM's force is these tractions summed, linear in the
+/// creepages with the grid sums S_d = sum d, S_e = sum e, S_xd = sum x' d, S_xe = sum x' e,
+/// S_vvd = sum v^2 d (each times the cell area dx' dv):
+///
+/// ```text
+///   F_x / (mu N) = -(3/8) S_d nu_x,      F_y / (mu N) = -(3/8) S_d nu_y - (4/pi) S_e nu_s,
+///   M_z / (mu N c) = -sqrt(r) ((3/8) S_xd nu_y + (4/pi) S_xe nu_s) - (4/pi) S_vvd nu_s / r^1.5
+/// ```
+///
+/// (the v-odd sums vanish between mirror strips). That is FASTSIM's own result to round-off,
+/// not an approximation of it. The test: over the mirror pair at +-v the larger |p_x| is
+/// (3/8) d |nu_x| + (4/pi) v d |nu_s| / r, so a cell of the upper half adheres in both strips
+/// iff that squared plus p_y^2 stays within the bound squared.
 pub struct FastsimTable {
-    /// (F_x / mu N, F_y / mu N, M_z / (mu N c)) at node ((ir * n + ix) * n + iy) * n + is.
-    values: Vec<[f32; 3]>,
+    /// Per cell of the half v >= 0: ((3/8) d, (4/pi) v d, (4/pi) e, bound^2), ordered by how
+    /// soon the cell slips under a unit creepage (trailing cells of the outer strips first).
+    cells: Vec<[f64; 4]>,
+    /// (3/8) S_d, (4/pi) S_e, (3/8) S_xd, (4/pi) S_xe, (4/pi) S_vvd.
+    sums: [f64; 5],
 }
 
 impl fmt::Debug for FastsimTable {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(
             f,
-            "FastsimTable {{ {} x {}^3 nodes }}",
-            TABLE_RATIO_NODES, TABLE_CREEP_NODES
+            "FastsimTable {{ {} cells, {} bytes }}",
+            self.cells.len(),
+            std::mem::size_of_val(self.cells.as_slice()) + std::mem::size_of_val(&self.sums)
         )
     }
 }
 
-/// Creepage map of the table axes: nu = K t (eps + |t|) / (1 - |t|) sign(t), K = S / (1 + eps).
-/// Linear near t = 0 with a small slope, so the first node sits at a small nu (0.03) and the
-/// secant slope of the creep curve there is within 1% of the tangent; like S t / (1 - |t|)
-/// further out; t = +-1 is full sliding.
-fn table_nu_of_t(t: f64) -> f64 {
-    let k = TABLE_CREEP_SCALE / (1.0 + TABLE_CREEP_EPS);
-    let m = t.abs();
-    if m >= 1.0 - 1e-12 {
-        t.signum() * TABLE_CREEP_INFINITY
-    } else {
-        t.signum() * k * m * (TABLE_CREEP_EPS + m) / (1.0 - m)
-    }
-}
-
-/// Inverse of [`table_nu_of_t`]: the root in [0, 1) of K t^2 + (K eps + nu) t - nu = 0 for
-/// |nu|, written in the form without cancellation.
-fn table_t_of_nu(nu: f64) -> f64 {
-    let k = TABLE_CREEP_SCALE / (1.0 + TABLE_CREEP_EPS);
-    let m = nu.abs();
-    let bq = k * TABLE_CREEP_EPS + m;
-    let t = 2.0 * m / (bq + (bq * bq + 4.0 * k * m).sqrt());
-    t.copysign(nu)
-}
-
-fn table_creep_node(i: usize) -> f64 {
-    table_nu_of_t(-1.0 + 2.0 * i as f64 / (TABLE_CREEP_NODES - 1) as f64)
-}
-
-/// Lower node index and weight of creepage `nu` on a creepage axis. In the cells within
-/// |nu| <= TABLE_LINEAR_NU (and the two at zero) the weight is linear in nu, so the table's
-/// slope at zero creepage is the secant of the creep curve over [0, nu_1] and the nearly
-/// straight small-creepage curve is interpolated along its own variable; beyond, it is linear
-/// in t, the compressed coordinate in which the saturating creep curve is nearly straight
-/// (over the bench sweep to |nu| = 3: 13% lower rms error than weights linear in nu).
-fn table_creep_cell(nu: f64) -> (usize, f64) {
-    let last = TABLE_CREEP_NODES - 1;
-    let mid = last / 2;
-    let t = table_t_of_nu(nu);
-    let p = ((t + 1.0) * 0.5 * last as f64).clamp(0.0, last as f64);
-    let i = (p.floor() as usize).min(last - 1);
-    let lo = table_creep_node(i);
-    let hi = table_creep_node(i + 1);
-    if i + 1 != mid && i != mid && lo.abs().max(hi.abs()) > TABLE_LINEAR_NU {
-        return (i, p - i as f64);
-    }
-    (i, ((nu - lo) / (hi - lo)).clamp(0.0, 1.0))
-}
-
-/// The table of `solver`'s FASTSIM grid, built on first use and shared by every solver of the
-/// process after that (it depends on the grid alone, so every simulation and FMU instance of
-/// a study takes the same one: 1.7 MB, built once instead of 0.1-0.5 s per run).
-fn shared_table(solver: &CreepSolver) -> Arc<FastsimTable> {
-    type Tables = Vec<((usize, usize), Arc<FastsimTable>)>;
-    static TABLES: std::sync::Mutex<Tables> = std::sync::Mutex::new(Vec::new());
-    // A panic elsewhere while the lock was held leaves the list valid (push is the only
-    // change), so a poisoned lock is used as it is.
-    let mut tables = TABLES.lock().unwrap_or_else(|e| e.into_inner());
-    let grid = (solver.nx, solver.ny);
-    if let Some((_, table)) = tables.iter().find(|(g, _)| *g == grid) {
-        return Arc::clone(table);
-    }
-    let table = Arc::new(FastsimTable::build(solver));
-    tables.push((grid, Arc::clone(&table)));
-    table
-}
-
 impl FastsimTable {
-    /// Fills the table by FASTSIM on `solver`'s grid: 9 x 25^3 calls (about 0.5 s at 20 x 20 on
-    /// the shared build machine; 1.7 MB of f32).
+    /// The grid constants of `solver`'s FASTSIM grid (nx ny / 2 cells, built in microseconds).
     fn build(solver: &CreepSolver) -> FastsimTable {
-        let n = TABLE_CREEP_NODES;
-        let unit = KalkerCoefficients {
-            c11: 1.0,
-            c22: 1.0,
-            c23: 1.0,
-            c33: 1.0,
-        };
-        let mut values = Vec::with_capacity(TABLE_RATIO_NODES * n * n * n);
-        for ir in 0..TABLE_RATIO_NODES {
-            let ln_r = TABLE_LN_RATIO_MIN
-                + (TABLE_LN_RATIO_MAX - TABLE_LN_RATIO_MIN) * ir as f64
-                    / (TABLE_RATIO_NODES - 1) as f64;
-            let r = ln_r.exp();
-            // Unit patch c = 1 m with G = mu = N = 1 and unit coefficients: then the
-            // creepages are the normalised ones.
-            let (a, b) = (r.sqrt(), 1.0 / r.sqrt());
-            for ix in 0..n {
-                for iy in 0..n {
-                    for is in 0..n {
-                        // The lateral axis is nu_y + nu_s, the combination the linear
-                        // theory's F_y depends on, so a lateral creepage cancelling the
-                        // spin's force lies along an axis, not across the cells.
-                        let spin = table_creep_node(is);
-                        let c = Creepage {
-                            longitudinal: table_creep_node(ix),
-                            lateral: table_creep_node(iy) - spin,
-                            spin,
-                        };
-                        let f = solver.fastsim(a, b, 1.0, &unit, 1.0, 1.0, &c);
-                        values.push([
-                            f.longitudinal as f32,
-                            f.lateral as f32,
-                            f.spin_moment as f32,
-                        ]);
-                    }
+        let (nx, ny) = (solver.nx, solver.ny);
+        let k1 = 3.0 / 8.0;
+        let k3 = 4.0 / PI;
+        let dv = 2.0 / ny as f64;
+        let mut cells = Vec::with_capacity(nx * ny.div_ceil(2));
+        let mut capacity = Vec::with_capacity(nx * ny.div_ceil(2));
+        let mut sums = [0.0; 5];
+        for j in 0..ny {
+            let v = -1.0 + (j as f64 + 0.5) * dv;
+            let half = (1.0 - v * v).max(0.0).sqrt();
+            let dx = 2.0 * half / nx as f64;
+            for i in 0..nx {
+                let x = half - (i as f64 + 0.5) * dx;
+                let d = half - x;
+                let e = 0.5 * (half * half - x * x);
+                let area = dx * dv;
+                sums[0] += k1 * d * area;
+                sums[1] += k3 * e * area;
+                sums[2] += k1 * x * d * area;
+                sums[3] += k3 * x * e * area;
+                sums[4] += k3 * v * v * d * area;
+                if v >= 0.0 {
+                    let bound = (1.0 - v * v - x * x) / solver.pressure_sum;
+                    cells.push([k1 * d, k3 * v * d, k3 * e, bound * bound]);
+                    capacity.push(bound / (k1 * d + k3 * v * d + k3 * e));
                 }
             }
         }
-        FastsimTable { values }
+        let mut order: Vec<usize> = (0..cells.len()).collect();
+        order.sort_by(|&p, &q| capacity[p].total_cmp(&capacity[q]));
+        FastsimTable {
+            cells: order.iter().map(|&i| cells[i]).collect(),
+            sums,
+        }
     }
 
+    /// FASTSIM's force if no cell of the grid slips, else `None`; `nu` = (nu_x, nu_y, nu_s),
+    /// `ratio` = a/b. Allocates nothing.
+    fn adhesion(&self, nu: [f64; 3], ratio: f64) -> Option<[f64; 3]> {
+        let [nu_x, nu_y, nu_s] = nu;
+        let ax = nu_x.abs();
+        let asr = nu_s.abs() / ratio;
+        for block in self.cells.chunks(ADHESION_BLOCK) {
+            let mut slips = false;
+            for &[ad, bvd, de, bound2] in block {
+                let px = ad * ax + bvd * asr;
+                let py = ad * nu_y + de * nu_s;
+                slips |= px * px + py * py > bound2;
+            }
+            if slips {
+                return None;
+            }
+        }
+        let [sd, se, sxd, sxe, svvd] = self.sums;
+        let root = ratio.sqrt();
+        Some([
+            -sd * nu_x,
+            -sd * nu_y - se * nu_s,
+            -root * (sxd * nu_y + sxe * nu_s) - svvd * nu_s / (ratio * root),
+        ])
+    }
+
+    /// The force of one patch if no cell slips (see [`FastsimTable`]), else `None`.
     #[allow(clippy::too_many_arguments)]
     fn forces(
         &self,
@@ -1044,54 +1028,24 @@ impl FastsimTable {
         normal_force: f64,
         creepage: &Creepage,
     ) -> Option<CreepForce> {
-        let n = TABLE_CREEP_NODES;
         let mun = mu * normal_force;
         let c2 = a * b;
         let c = c2.sqrt();
         let scale = shear_modulus * c2 / mun;
-        let nu_x = scale * k.c11 * creepage.longitudinal;
-        let nu_y = scale * k.c22 * creepage.lateral;
-        let nu_s = scale * c * k.c23 * creepage.spin;
-        let ln_ratio = (a / b).ln();
-        if nu_x.abs() > TABLE_LINEAR_NU
-            || (nu_y + nu_s).abs() > TABLE_LINEAR_NU
-            || nu_s.abs() > TABLE_LINEAR_NU
-            || !(TABLE_LN_RATIO_MIN..=TABLE_LN_RATIO_MAX).contains(&ln_ratio)
-        {
+        let nu = [
+            scale * k.c11 * creepage.longitudinal,
+            scale * k.c22 * creepage.lateral,
+            scale * c * k.c23 * creepage.spin,
+        ];
+        // Creepages overflowing the normalisation go to FASTSIM (which handles them).
+        if !nu.iter().all(|x| x.is_finite()) {
             return None;
         }
-        let pr = ((ln_ratio - TABLE_LN_RATIO_MIN) / (TABLE_LN_RATIO_MAX - TABLE_LN_RATIO_MIN)
-            * (TABLE_RATIO_NODES - 1) as f64)
-            .clamp(0.0, (TABLE_RATIO_NODES - 1) as f64);
-        let ir = (pr.floor() as usize).min(TABLE_RATIO_NODES - 2);
-        let wr = pr - ir as f64;
-        let (ix, wx) = table_creep_cell(nu_x);
-        let (iy, wy) = table_creep_cell(nu_y + nu_s);
-        let (is, ws) = table_creep_cell(nu_s);
-        let mut out = [0.0f64; 3];
-        for (dr, fr) in [(0, 1.0 - wr), (1, wr)] {
-            for (dx, fx) in [(0, 1.0 - wx), (1, wx)] {
-                for (dy, fy) in [(0, 1.0 - wy), (1, wy)] {
-                    let base = (((ir + dr) * n + ix + dx) * n + iy + dy) * n + is;
-                    let w = fr * fx * fy;
-                    let v0 = self.values[base];
-                    let v1 = self.values[base + 1];
-                    for m in 0..3 {
-                        out[m] += w * ((1.0 - ws) * v0[m] as f64 + ws * v1[m] as f64);
-                    }
-                }
-            }
-        }
-        // The nodes hold |F| <= 1 up to f32 rounding; keep Coulomb's bound exact.
-        let mag = out[0].hypot(out[1]);
-        if mag > 1.0 {
-            out[0] /= mag;
-            out[1] /= mag;
-        }
+        let [fx, fy, mz] = self.adhesion(nu, a / b)?;
         Some(CreepForce {
-            longitudinal: mun * out[0],
-            lateral: mun * out[1],
-            spin_moment: mun * c * out[2],
+            longitudinal: mun * fx,
+            lateral: mun * fy,
+            spin_moment: mun * c * mz,
         })
     }
 }
@@ -1659,41 +1613,82 @@ mod tests {
     }
 
     #[test]
-    fn table_reproduces_fastsim_at_its_nodes_and_stays_close_between() {
-        // Expected: at a node (a/b = 1, nu's on the creepage nodes) the table returns the
-        // FASTSIM value of its own grid (f32 storage: 1e-6 of mu N); between nodes it stays
-        // within the deviation measured by examples/creep_bench.rs (docs/creep.md).
-        let t = table();
-        let f20 = CreepSolver::new(CreepModel::Fastsim, 20, 20).unwrap();
-        let c = 5e-3;
-        let k = kalker_coefficients(1.0, NU);
-        for (ix, iy, is) in [(10, 10, 10), (13, 8, 11), (20, 3, 15), (11, 11, 9)] {
-            let cr = cr(
-                table_creep_node(ix) * MU * N / (G_STEEL * c * c * k.c11),
-                // The table's lateral axis is nu_y + nu_s.
-                (table_creep_node(iy) - table_creep_node(is)) * MU * N / (G_STEEL * c * c * k.c22),
-                table_creep_node(is) * MU * N / (G_STEEL * c * c * c * k.c23),
-            );
-            let a = t.forces(c, c, G_STEEL, NU, MU, N, &cr);
-            let b = f20.forces(c, c, G_STEEL, NU, MU, N, &cr);
-            let e = (a.longitudinal - b.longitudinal).hypot(a.lateral - b.lateral) / (MU * N);
-            assert!(e < 1e-5, "{ix} {iy} {is}: {a:?} vs {b:?}");
-        }
-        let mut max: f64 = 0.0;
-        for &(a, b) in &[(6e-3, 5e-3), (3e-3, 8e-3), (9e-3, 3.5e-3)] {
-            for i in -5..=5 {
-                for j in -5..=5 {
-                    for kk in -3..=3 {
-                        let c = cr(7e-4 * i as f64, 9e-4 * j as f64, 0.3 * kk as f64);
-                        let x = t.forces(a, b, G_STEEL, NU, MU, N, &c);
-                        let y = f20.forces(a, b, G_STEEL, NU, MU, N, &c);
-                        let e = (x.longitudinal - y.longitudinal).hypot(x.lateral - y.lateral);
-                        max = max.max(e / (MU * N));
+    fn full_adhesion_case_is_fastsim_to_round_off() {
+        // Expected: where the closed form serves a patch (no cell of the grid slips) it is
+        // FASTSIM's own force: the same sums of the same linear tractions, so equal to
+        // round-off (1e-12 of mu N allows 1e4 ulps over a hundred cells); where it does not,
+        // FASTSIM itself runs (equal to the bit). The sweep straddles the adhesion limit
+        // (the first cell slips near |nu| = 0.07, docs/performance.md), on even, odd and
+        // non-square grids and elongated patches beyond the old table's a/b range.
+        let mut served = 0;
+        let mut declined = 0;
+        for (nx, ny) in [(10, 10), (11, 11), (7, 13), (20, 20)] {
+            let table = CreepSolver::new(CreepModel::FastsimTable, nx, ny).unwrap();
+            let fastsim = CreepSolver::new(CreepModel::Fastsim, nx, ny).unwrap();
+            for (a, b) in [(6e-3, 5e-3), (2e-3, 10e-3), (9e-3, 3.5e-3), (12e-3, 1e-3)] {
+                let k = kalker_coefficients(a / b, NU);
+                let c = f64::sqrt(a * b);
+                let unit = MU * N / (G_STEEL * c * c);
+                for i in -4..=4 {
+                    for j in -4..=4 {
+                        for s in -4..=4 {
+                            // Normalised creepages in steps of 0.025 (up to 0.1) per axis.
+                            let creep = cr(
+                                0.025 * i as f64 * unit / k.c11,
+                                0.025 * j as f64 * unit / k.c22,
+                                0.025 * s as f64 * unit / (c * k.c23),
+                            );
+                            let x = table.forces(a, b, G_STEEL, NU, MU, N, &creep);
+                            let y = fastsim.forces(a, b, G_STEEL, NU, MU, N, &creep);
+                            if table.in_full_adhesion(a, b, G_STEEL, NU, MU, N, &creep) {
+                                served += 1;
+                                let e =
+                                    (x.longitudinal - y.longitudinal).hypot(x.lateral - y.lateral);
+                                assert!(e < 1e-12 * MU * N, "{a} {b} {creep:?}: {x:?} {y:?}");
+                                let m = (x.spin_moment - y.spin_moment).abs();
+                                assert!(m < 1e-12 * MU * N * c, "{x:?} {y:?}");
+                            } else {
+                                declined += 1;
+                                assert_eq!(format!("{x:?}"), format!("{y:?}"));
+                            }
+                        }
                     }
                 }
             }
         }
-        assert!(max < 0.05, "max deviation {max}");
+        assert!(served > 1000 && declined > 1000, "{served} {declined}");
+    }
+
+    #[test]
+    fn full_adhesion_case_has_the_linear_limit_and_saturates_through_fastsim() {
+        // Expected: at small creepage (0.1 % of mu N) the closed form serves the patch and
+        // gives Kalker's linear law F_x = -G c^2 C11 xi, F_y = -G c^2 (C22 eta + c C23 phi)
+        // within FASTSIM's calibration error on this grid (1 %: FASTSIM 20 x 20's slope is
+        // 1.001-1.005 of the linear theory, docs/creep.md); in full sliding it declines and
+        // FASTSIM gives |F| -> mu N (Coulomb).
+        let t = table();
+        for (a, b) in [(A, B), (3e-3, 9e-3), (9e-3, 3e-3)] {
+            let lin = linear_creep_coefficients(a, b, G_STEEL, NU);
+            let small = 1e-3 * MU * N;
+            for (creep, fx, fy) in [
+                (cr(small / lin.f11, 0.0, 0.0), -small, 0.0),
+                (cr(0.0, small / lin.f22, 0.0), 0.0, -small),
+                (cr(0.0, 0.0, small / lin.f23), 0.0, -small),
+            ] {
+                assert!(t.in_full_adhesion(a, b, G_STEEL, NU, MU, N, &creep));
+                let f = t.forces(a, b, G_STEEL, NU, MU, N, &creep);
+                let err = (f.longitudinal - fx).hypot(f.lateral - fy);
+                assert!(err < 0.01 * small, "{a} {b} {creep:?}: {f:?}");
+            }
+            let slide = cr(0.03, -0.04, 0.0);
+            assert!(!t.in_full_adhesion(a, b, G_STEEL, NU, MU, N, &slide));
+            let f = t.forces(a, b, G_STEEL, NU, MU, N, &slide);
+            let mag = f.longitudinal.hypot(f.lateral);
+            assert!(
+                mag <= MU * N * (1.0 + 1e-12) && mag > 0.999 * MU * N,
+                "{mag}"
+            );
+        }
     }
 
     #[test]
@@ -1712,25 +1707,6 @@ mod tests {
         let g = s12.forces(A, B, G_STEEL, NU, MU, N, &c);
         let e = (f.longitudinal - g.longitudinal).hypot(f.lateral - g.lateral) / (MU * N);
         assert!(e < 0.03, "{e}");
-    }
-
-    #[test]
-    fn table_creepage_map_inverts_and_finds_the_right_cell() {
-        // Expected: t(nu(t)) = t (closed-form inverse of the quadratic map) and every node
-        // falls in its own cell with weight 0.
-        for i in 1..TABLE_CREEP_NODES - 1 {
-            let t = -1.0 + 2.0 * i as f64 / (TABLE_CREEP_NODES - 1) as f64;
-            assert!((table_t_of_nu(table_nu_of_t(t)) - t).abs() < 1e-12, "{t}");
-            let (cell, w) = table_creep_cell(table_creep_node(i));
-            assert!(
-                (cell == i && w.abs() < 1e-9) || (cell + 1 == i && (w - 1.0).abs() < 1e-9),
-                "{i}: {cell} {w}"
-            );
-        }
-        assert_eq!(table_creep_node(TABLE_CREEP_NODES / 2), 0.0);
-        // The first node is close to zero, so the table's slope at zero creepage is the
-        // secant of the creep curve over a short interval.
-        assert!(table_creep_node(TABLE_CREEP_NODES / 2 + 1) < 0.05);
     }
 
     #[test]
