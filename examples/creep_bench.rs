@@ -347,20 +347,24 @@ fn table_on_the_wagon_grid() {
         }
         cases
     };
-    let adhesion = sweep(&[-0.03, -0.021, -0.012, -0.004, 0.0, 0.006, 0.015, 0.025]);
-    let slip = sweep(&[-1.2, -0.7, -0.35, -0.15, 0.1, 0.25, 0.5, 0.9]);
-    for (name, cases) in [("in full adhesion", &adhesion), ("slipping", &slip)] {
-        let served = cases
-            .iter()
-            .filter(|(a, b, c)| table.in_full_adhesion(*a, *b, G, NU, MU, N, c))
-            .count();
+    // Normalised creepages up to 0.05 per axis (most in full adhesion) and 0.1 to 1.2
+    // (slipping), split by whether the closed form serves them.
+    let mut cases = sweep(&[-0.05, -0.031, -0.017, -0.006, 0.0, 0.009, 0.023, 0.04]);
+    cases.extend(sweep(&[-1.2, -0.7, -0.35, -0.15, 0.1, 0.25, 0.5, 0.9]));
+    let (served, declined): (Vec<_>, Vec<_>) = cases
+        .into_iter()
+        .partition(|(a, b, c)| table.in_full_adhesion(*a, *b, G, NU, MU, N, c));
+    for (name, cases) in [
+        ("served in closed form (no cell slips)", &served),
+        ("declined (FASTSIM runs after the test)", &declined),
+    ] {
         let reference: Vec<CreepForce> = cases
             .iter()
             .map(|(a, b, c)| eval(&fastsim, *a, *b, c))
             .collect();
         let (max, _, _) = deviation(&table, &reference, cases);
         println!(
-            "{name}: {} cases, {served} in closed form, max |dF| / (mu N) against FASTSIM {max:.1e}",
+            "{name}: {} cases, max |dF| / (mu N) against FASTSIM {max:.1e}",
             cases.len()
         );
         for round in 0..3 {

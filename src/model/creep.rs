@@ -901,9 +901,40 @@ fn fastsim_pairs(g: &PairGrid, j0: usize) -> [[f64; PAIR_LANES]; 4] {
     [sfx, sfy, smz, da]
 }
 
-/// Cells of the full-adhesion test checked between two looks at the result (the test stops at
-/// the first block with a slipping cell; the cells most likely to slip come first).
-const ADHESION_BLOCK: usize = 8;
+/// Cells of the full-adhesion test side by side (one AVX2 vector of f64).
+const ADHESION_LANES: usize = 4;
+/// Blocks of [`ADHESION_LANES`] cells checked between two looks at the result (the test stops
+/// at the first group with a slipping cell; the cells most likely to slip come first).
+const ADHESION_GROUP: usize = 2;
+
+/// One block of cells of the full-adhesion test: ((3/8) d, (4/pi) v d, (4/pi) e, bound^2),
+/// each for [`ADHESION_LANES`] cells.
+type AdhesionBlock = [[f64; ADHESION_LANES]; 4];
+
+/// Whether every cell of `blocks` adheres under the normalised creepages (|nu_x|, |nu_s| / r,
+/// nu_y, nu_s) (see [`FastsimTable`]). Lane-wise IEEE arithmetic and compares only, so the
+/// baseline and the AVX2 instance decide alike (tested in
+/// `full_adhesion_case_is_fastsim_to_round_off`).
+#[inline(always)]
+fn cells_adhere(blocks: &[AdhesionBlock], ax: f64, asr: f64, nu_y: f64, nu_s: f64) -> bool {
+    for group in blocks.chunks(ADHESION_GROUP) {
+        // |p|^2 - bound^2 > 0 exactly when |p|^2 > bound^2 (a difference of finite floats
+        // rounds to zero only if they are equal), and the inputs are finite.
+        let mut excess = [f64::NEG_INFINITY; ADHESION_LANES];
+        for [ad, bvd, de, bound2] in group {
+            for l in 0..ADHESION_LANES {
+                let px = ad[l] * ax + bvd[l] * asr;
+                let py = ad[l] * nu_y + de[l] * nu_s;
+                let e = px * px + py * py - bound2[l];
+                excess[l] = if e > excess[l] { e } else { excess[l] };
+            }
+        }
+        if excess.iter().any(|&e| e > 0.0) {
+            return false;
+        }
+    }
+    true
+}
 
 /// FASTSIM's grid constants for the case where no cell slips (`CreepModel::FastsimTable`).
 ///
@@ -933,9 +964,10 @@ const ADHESION_BLOCK: usize = 8;
 /// (3/8) d |nu_x| + (4/pi) v d |nu_s| / r, so a cell of the upper half adheres in both strips
 /// iff that squared plus p_y^2 stays within the bound squared.
 pub struct FastsimTable {
-    /// Per cell of the half v >= 0: ((3/8) d, (4/pi) v d, (4/pi) e, bound^2), ordered by how
-    /// soon the cell slips under a unit creepage (trailing cells of the outer strips first).
-    cells: Vec<[f64; 4]>,
+    /// The cells of the half v >= 0, ordered by how soon they slip under a unit creepage
+    /// (trailing cells of the outer strips first), in blocks of [`ADHESION_LANES`]; the last
+    /// block padded with cells that never slip (zero traction, infinite bound).
+    cells: Vec<AdhesionBlock>,
     /// (3/8) S_d, (4/pi) S_e, (3/8) S_xd, (4/pi) S_xe, (4/pi) S_vvd.
     sums: [f64; 5],
 }
@@ -945,7 +977,7 @@ impl fmt::Debug for FastsimTable {
         write!(
             f,
             "FastsimTable {{ {} cells, {} bytes }}",
-            self.cells.len(),
+            self.cells.len() * ADHESION_LANES,
             std::mem::size_of_val(self.cells.as_slice()) + std::mem::size_of_val(&self.sums)
         )
     }
@@ -984,8 +1016,21 @@ impl FastsimTable {
         }
         let mut order: Vec<usize> = (0..cells.len()).collect();
         order.sort_by(|&p, &q| capacity[p].total_cmp(&capacity[q]));
+        let blocks = order
+            .chunks(ADHESION_LANES)
+            .map(|chunk| {
+                let mut block = [[0.0; ADHESION_LANES]; 4];
+                block[3] = [f64::INFINITY; ADHESION_LANES];
+                for (l, &i) in chunk.iter().enumerate() {
+                    for m in 0..4 {
+                        block[m][l] = cells[i][m];
+                    }
+                }
+                block
+            })
+            .collect();
         FastsimTable {
-            cells: order.iter().map(|&i| cells[i]).collect(),
+            cells: blocks,
             sums,
         }
     }
@@ -994,18 +1039,13 @@ impl FastsimTable {
     /// `ratio` = a/b. Allocates nothing.
     fn adhesion(&self, nu: [f64; 3], ratio: f64) -> Option<[f64; 3]> {
         let [nu_x, nu_y, nu_s] = nu;
-        let ax = nu_x.abs();
-        let asr = nu_s.abs() / ratio;
-        for block in self.cells.chunks(ADHESION_BLOCK) {
-            let mut slips = false;
-            for &[ad, bvd, de, bound2] in block {
-                let px = ad * ax + bvd * asr;
-                let py = ad * nu_y + de * nu_s;
-                slips |= px * px + py * py > bound2;
-            }
-            if slips {
-                return None;
-            }
+        let (ax, asr) = (nu_x.abs(), nu_s.abs() / ratio);
+        let cells = &self.cells;
+        if !crate::simd::dispatch(
+            #[inline(always)]
+            || cells_adhere(cells, ax, asr, nu_y, nu_s),
+        ) {
+            return None;
         }
         let [sd, se, sxd, sxe, svvd] = self.sums;
         let root = ratio.sqrt();
@@ -1620,6 +1660,7 @@ mod tests {
         // FASTSIM itself runs (equal to the bit). The sweep straddles the adhesion limit
         // (the first cell slips near |nu| = 0.07, docs/performance.md), on even, odd and
         // non-square grids and elongated patches beyond the old table's a/b range.
+        use crate::simd::{tests::with_level, Level};
         let mut served = 0;
         let mut declined = 0;
         for (nx, ny) in [(10, 10), (11, 11), (7, 13), (20, 20)] {
@@ -1640,6 +1681,11 @@ mod tests {
                             );
                             let x = table.forces(a, b, G_STEEL, NU, MU, N, &creep);
                             let y = fastsim.forces(a, b, G_STEEL, NU, MU, N, &creep);
+                            // The baseline instance of the test decides as the AVX2 one.
+                            let z = with_level(Level::Baseline, || {
+                                table.forces(a, b, G_STEEL, NU, MU, N, &creep)
+                            });
+                            assert_eq!(format!("{x:?}"), format!("{z:?}"));
                             if table.in_full_adhesion(a, b, G_STEEL, NU, MU, N, &creep) {
                                 served += 1;
                                 let e =
