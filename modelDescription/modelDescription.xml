@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Generated from src/fmi2/variables.rs by fmu-pack (see README: regenerate modelDescription) -->
-<fmiModelDescription fmiVersion="2.0" modelName="RailWagon" guid="{a8f76235-237d-9672-c474-de45434dd57f}" description="Nonlinear 3-D 48-DOF railway wagon on a track with random vertical rail irregularities (Durali and Jalili)" version="0.1.0" generationTool="railwagon fmu-pack" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RailWagon" guid="{367de4a9-ad03-4ba3-bd4b-e901a4f66567}" description="Nonlinear 3-D 48-DOF railway wagon on a track with random vertical rail irregularities (Durali and Jalili)" version="0.1.0" generationTool="railwagon fmu-pack" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RailWagon" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m/s">
@@ -151,7 +151,7 @@
       <String start="profiles/uic60.txt"/>
     </ScalarVariable>
     <!-- index 14 -->
-    <ScalarVariable name="creep_model" valueReference="13" description="Tangential contact model: 1 = FASTSIM (Kalker), 2 = Polach, 3 = tabulated FASTSIM" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="creep_model" valueReference="13" description="Tangential contact model: 1 = FASTSIM (Kalker), 2 = Polach, 3 = FASTSIM with its full-adhesion case in closed form (the same forces)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="3" start="1"/>
     </ScalarVariable>
     <!-- index 15 -->

@@ -8,9 +8,9 @@
 //! * [`kalker_coefficients`]: Kalker's linear-theory coefficients C11, C22, C23, C33
 //!   (Kalker 1990, Table E.3), interpolated in a/b and Poisson's ratio;
 //! * [`CreepSolver::forces`]: tangential forces by FASTSIM (Kalker's simplified theory with
-//!   spin, on an elliptic patch, saturating at mu N), by a table of FASTSIM results over the
-//!   normalised creepages (about 5 times faster, 1.4% rms of mu N from fine-grid FASTSIM), or
-//!   by Polach's fast method with spin (see [`CreepModel`] and docs/creep.md);
+//!   spin, on an elliptic patch, saturating at mu N), by FASTSIM with its full-adhesion case
+//!   in closed form (the same forces to round-off, 3 times cheaper where no cell slips), or by
+//!   Polach's fast method with spin (see [`CreepModel`] and docs/creep.md);
 //! * [`linear_creep_coefficients`]: the tangent d(force)/d(creepage) at zero creepage, for
 //!   the implicit integrator's iteration matrix.
 //!
@@ -489,7 +489,7 @@ pub struct CreepSolver {
     /// unit disc (pi/2 in the limit); dividing by it makes the discrete pressure integrate
     /// to N exactly, so |F| <= mu N holds exactly on any grid.
     pressure_sum: f64,
-    /// The tabulated FASTSIM results of [`CreepModel::FastsimTable`].
+    /// The grid constants of [`CreepModel::FastsimTable`]'s closed-form full-adhesion case.
     table: Option<Arc<FastsimTable>>,
 }
 

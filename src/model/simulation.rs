@@ -79,7 +79,8 @@ pub const AMPLITUDE_ONE_SIDED: i32 = 2;
 pub const CREEP_FASTSIM: i32 = 1;
 /// `creep_model` value of Polach's method.
 pub const CREEP_POLACH: i32 = 2;
-/// `creep_model` value of the tabulated FASTSIM.
+/// `creep_model` value of FASTSIM with its full-adhesion case in closed form (the same forces
+/// to round-off; `CreepModel::FastsimTable`).
 pub const CREEP_FASTSIM_TABLE: i32 = 3;
 /// `normal_contact` value of Hertz at the deepest point (the paper's eq. 6).
 pub const NORMAL_HERTZ: i32 = 1;
@@ -172,7 +173,8 @@ pub struct Parameters {
     pub wheel_profile: String,
     /// Rail profile file (y, z in mm), relative to resources/ or absolute.
     pub rail_profile: String,
-    /// Tangential contact model: 1 FASTSIM (default), 2 Polach, 3 tabulated FASTSIM.
+    /// Tangential contact model: 1 FASTSIM (default), 2 Polach, 3 FASTSIM with its
+    /// full-adhesion case in closed form.
     pub creep_model: i32,
     /// Normal contact model: 1 Hertz at the deepest point (eq. 6, the paper's), 2 semi-Hertzian
     /// patch from the real gap (conformal and worn profiles; ~5x slower), 3 strips, continuous
@@ -418,7 +420,7 @@ impl Parameters {
             return out(
                 "creep_model",
                 f64::from(self.creep_model),
-                "1 (FASTSIM), 2 (Polach) or 3 (tabulated FASTSIM)",
+                "1 (FASTSIM), 2 (Polach) or 3 (FASTSIM, full adhesion in closed form)",
             );
         }
         Ok(())
