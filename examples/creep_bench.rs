@@ -167,7 +167,7 @@ fn main() {
         t_polach.0, t_polach.1
     );
     println!(
-        "FASTSIM table (20 x 20):  {:.3} us/call wall, {:.3} us/call cpu (built in {:.2} s)",
+        "creep_model 3 (on 20 x 20): {:.3} us/call wall, {:.3} us/call cpu (built in {:.2} s)",
         t_table.0, t_table.1, t_build
     );
     println!(
@@ -225,7 +225,7 @@ fn main() {
     let (max_ns, rms_ns, w_ns) = deviation(&table, &ref_no_spin, &no_spin);
     let (max_all, rms_all, w_all) = deviation(&table, &reference, &all);
     println!();
-    println!("FASTSIM table (20 x 20) deviation from FASTSIM 320 x 320, |dF| / (mu N):");
+    println!("creep_model 3 on FASTSIM 20 x 20 (its full-adhesion case in closed form) against FASTSIM 320 x 320, |dF| / (mu N):");
     println!(
         "  without spin ({} cases): max {max_ns:.4}, rms {rms_ns:.4}",
         no_spin.len()
