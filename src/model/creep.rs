@@ -977,7 +977,11 @@ impl fmt::Debug for FastsimTable {
         write!(
             f,
             "FastsimTable {{ {} cells, {} bytes }}",
-            self.cells.len() * ADHESION_LANES,
+            self.cells
+                .iter()
+                .flat_map(|block| block[3])
+                .filter(|bound2| bound2.is_finite())
+                .count(),
             std::mem::size_of_val(self.cells.as_slice()) + std::mem::size_of_val(&self.sums)
         )
     }
