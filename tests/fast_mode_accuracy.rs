@@ -445,9 +445,11 @@ fn tabulated_creep_against_fastsim_over_the_study_cases() {
 #[ignore = "8 runs of 200 m; the noise floor of the comparison"]
 fn round_off_sensitivity_of_the_maxima() {
     // The reference against itself with mu changed in its last bits (0.5 (1 + 4 eps)): what a
-    // change of the numerics at round-off level does to the maxima over 200 m (measured: no
-    // change in 4 digits; the runs are not chaotic at that level, so the table's deviations
-    // are its own). The 1 % comparison must hold.
+    // change of the numerics at round-off level does to the maxima over 200 m. Measured on
+    // today's track (session 9): no change in 4 digits except at 100 m/s grade 1 dissimilar,
+    // which is chaotic at that level (max Q/P -16.8 %, peak N -3.0 %); the comparisons above
+    // assert only the verdicts of such a case. Asserted here: every verdict and first trip
+    // time holds under round-off, and the maxima of every case but that one within 1 %.
     header();
     let mut failures = Vec::new();
     for grade in [1, 4] {
@@ -461,9 +463,15 @@ fn round_off_sensitivity_of_the_maxima() {
                 0.5 * (1.0 + 4.0 * f64::EPSILON),
             );
             let reference = run(CREEP_FASTSIM, speed, grade, 2, 200.0);
-            failures.extend(compare_summaries(
-                &perturbed, &reference, speed, grade, 2, 200.0,
-            ));
+            let found = compare_summaries(&perturbed, &reference, speed, grade, 2, 200.0);
+            if grade == 1 && speed == 100.0 {
+                for f in maxima_failures(&found) {
+                    println!("round-off alone moves: {f}");
+                }
+                failures.extend(verdict_failures(found));
+            } else {
+                failures.extend(found);
+            }
         }
     }
     assert!(failures.is_empty(), "{failures:#?}");
