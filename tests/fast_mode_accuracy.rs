@@ -25,7 +25,7 @@ use std::path::PathBuf;
 
 use railwagon::model::simulation::{
     Parameters, Simulation, StepOutcome, CREEP_FASTSIM, CREEP_FASTSIM_TABLE, NEWTON_BOUNDED,
-    NEWTON_FAST, NEWTON_REFERENCE,
+    NEWTON_BOUNDED_LOAD, NEWTON_FAST, NEWTON_REFERENCE,
 };
 
 fn resources() -> PathBuf {
@@ -366,6 +366,25 @@ fn bounded_newton_against_the_reference_over_the_study_cases() {
     // `newton_table_against_the_reference`.
     header_for("reference Newton iteration / bounded prediction");
     newton_table_against_the_reference(NEWTON_BOUNDED);
+}
+
+#[test]
+fn load_scaled_bounded_newton_keeps_maxima_and_verdicts_on_a_short_run() {
+    // As `bounded_newton_keeps_maxima_and_verdicts_on_a_short_run`, for `newton_mode` = 5
+    // (the bounded prediction with its predicted residual within 1e-4 of the static wheel
+    // load, 3.3 N, instead of 1 N).
+    header_for("reference Newton iteration / newton_mode 5");
+    let failures = compare_newton_mode(NEWTON_BOUNDED_LOAD, 40.0, 4, 2, 100.0);
+    assert!(failures.is_empty(), "{failures:#?}");
+}
+
+#[test]
+#[ignore = "24 runs of 200 m, about a minute; scripts/accuracy-table"]
+fn load_scaled_bounded_newton_against_the_reference_over_the_study_cases() {
+    // The table for `newton_mode` = 5, with the rule of
+    // `newton_table_against_the_reference`.
+    header_for("reference Newton iteration / newton_mode 5");
+    newton_table_against_the_reference(NEWTON_BOUNDED_LOAD);
 }
 
 #[test]

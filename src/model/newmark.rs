@@ -131,6 +131,14 @@ pub trait SecondOrderSystem<const N: usize> {
 
     /// Which smooth branch of its piecewise-smooth force laws the system's last residual
     /// evaluation was on (the wagon: the number of loaded contact patches of each wheel), for
+    /// A load of the last evaluation to which the bounded test's predicted residual may be
+    /// scaled (`NewmarkSettings::predicted_residual_fraction`), in the residual's units (the
+    /// wagon: its smallest vertical wheel load). Default 0: no scale (the tolerance stays
+    /// `residual_tolerance`).
+    fn load_scale(&self) -> f64 {
+        0.0
+    }
+
     /// [`ConvergenceTest::Bounded`]: the contraction rate of the modified Newton iteration is
     /// only carried over while this stays the same. Default 0: one smooth branch.
     fn force_law_branch(&self) -> u64 {
@@ -203,6 +211,12 @@ pub struct NewmarkSettings {
     /// Default 1e-6: with wheel loads of 3.3e4 N that is 3e-11 relative, near round-off of the
     /// force sums yet reachable.
     pub residual_tolerance: f64,
+    /// The tolerance of the bounded test's predicted residual ([`ConvergenceTest::Bounded`])
+    /// as a fraction of the system's load scale ([`SecondOrderSystem::load_scale`], the
+    /// smallest over the step's evaluations), never below `residual_tolerance`. Default 0:
+    /// `residual_tolerance` itself. The reference test (the residual at the iterate) always
+    /// uses `residual_tolerance`.
+    pub predicted_residual_fraction: f64,
     /// Accept when the largest displacement correction beta h^2 |da| is at most this, m or rad.
     /// Default 1e-12 m: 1e-8 of a typical 0.1 mm Hertz penetration.
     pub displacement_tolerance: f64,
@@ -232,6 +246,7 @@ impl Default for NewmarkSettings {
         NewmarkSettings {
             step: 1e-4,
             residual_tolerance: 1e-6,
+            predicted_residual_fraction: 0.0,
             displacement_tolerance: 1e-12,
             max_iterations: 20,
             refresh_after: 4,
@@ -253,6 +268,14 @@ impl NewmarkSettings {
         }
         if !(self.residual_tolerance.is_finite() && self.residual_tolerance > 0.0) {
             return bad("residual_tolerance", self.residual_tolerance);
+        }
+        if !(self.predicted_residual_fraction.is_finite()
+            && self.predicted_residual_fraction >= 0.0)
+        {
+            return bad(
+                "predicted_residual_fraction",
+                self.predicted_residual_fraction,
+            );
         }
         if !(self.displacement_tolerance.is_finite() && self.displacement_tolerance > 0.0) {
             return bad("displacement_tolerance", self.displacement_tolerance);
@@ -1072,6 +1095,12 @@ impl<const N: usize> Newmark<N> {
             0
         };
         let mut same_branch = bounded;
+        // The bounded test's tolerance on its predicted residual (`predicted_residual_fraction`).
+        let mut predicted_tolerance = if settings.predicted_residual_fraction > 0.0 {
+            f64::INFINITY
+        } else {
+            settings.residual_tolerance
+        };
         loop {
             system.residual(t_next, &q, &v, &a, &mut r);
             self.stats.residual_evaluations += 1;
@@ -1086,6 +1115,12 @@ impl<const N: usize> Newmark<N> {
             let worst = r.iamax();
             let residual_norm = r[worst].abs();
             same_branch = same_branch && system.force_law_branch() == branch;
+            if settings.predicted_residual_fraction > 0.0 {
+                // The smallest load scale of the step's evaluations sets the tolerance.
+                let scaled = settings.predicted_residual_fraction * system.load_scale();
+                predicted_tolerance =
+                    predicted_tolerance.min(scaled.max(settings.residual_tolerance));
+            }
             if iterations >= settings.max_iterations {
                 self.refresh_next = true;
                 self.contraction = 1.0;
@@ -1156,7 +1191,7 @@ impl<const N: usize> Newmark<N> {
             // largest the iteration shows on its branch (module docs, `CONTRACTION_BOUND`).
             if same_branch {
                 let rate = self.contraction.max(CONTRACTION_BOUND).max(measured);
-                if rate * residual_norm <= settings.residual_tolerance
+                if rate * residual_norm <= predicted_tolerance
                     && rate * increment <= settings.displacement_tolerance
                 {
                     break;
@@ -2016,6 +2051,109 @@ mod tests {
             "{} residuals against {}",
             bounded.residual_evaluations,
             reference.residual_evaluations
+        );
+    }
+
+    /// `Duffing2` with a load scale: the magnitude of its first spring's force at the last
+    /// evaluation (through zero twice a period, as a wheel's load through a lift), times
+    /// `scale` (0: no load scale).
+    struct LoadedDuffing {
+        duffing: Duffing2,
+        scale: f64,
+        load: f64,
+    }
+    impl SecondOrderSystem<2> for LoadedDuffing {
+        fn residual(
+            &mut self,
+            t: f64,
+            q: &Vector<2>,
+            v: &Vector<2>,
+            a: &Vector<2>,
+            r: &mut Vector<2>,
+        ) {
+            self.load = self.scale * self.duffing.spring(q[0]).0.abs();
+            self.duffing.residual(t, q, v, a, r);
+        }
+        fn iteration_matrices(
+            &mut self,
+            t: f64,
+            q: &Vector<2>,
+            v: &Vector<2>,
+            a: &Vector<2>,
+            out: &mut IterationMatrices<2>,
+        ) {
+            self.duffing.iteration_matrices(t, q, v, a, out);
+        }
+        fn load_scale(&self) -> f64 {
+            self.load
+        }
+    }
+
+    fn loaded_duffing_over_one_second(
+        settings: NewmarkSettings,
+        scale: f64,
+    ) -> (Vector<2>, NewmarkStatistics) {
+        let mut sys = LoadedDuffing {
+            duffing: Duffing2 {
+                m: [1.0, 2.0],
+                k: 400.0,
+                k3: 40_000.0,
+            },
+            scale,
+            load: 0.0,
+        };
+        let q0 = Vector::<2>::new(0.05, 0.0);
+        let mut nm = Newmark::new(settings, &mut sys, 0.0, &q0, &Vector::<2>::zeros()).unwrap();
+        nm.advance_to(&mut sys, 1.0).unwrap();
+        (*nm.q(), *nm.statistics())
+    }
+
+    #[test]
+    fn load_scaled_tolerance_is_never_below_the_residual_tolerance() {
+        // A load scale of zero (a lifted wheel) leaves the bounded test's tolerance at
+        // `residual_tolerance`: the same run bit for bit as without the fraction.
+        let scaled = NewmarkSettings {
+            predicted_residual_fraction: 1e-3,
+            ..bounded()
+        };
+        let (q_plain, plain) = duffing_pair_over_one_second(bounded());
+        let (q_zero, zero) = loaded_duffing_over_one_second(scaled, 0.0);
+        assert_eq!(q_zero, q_plain);
+        assert_eq!(zero, plain);
+    }
+
+    #[test]
+    fn load_scaled_tolerance_saves_residuals_and_keeps_the_answer() {
+        // The tolerance 1e-3 of the spring force (up to 0.025 N against 1e-6 N) accepts more
+        // steps on the bound; each accepted step's unbalanced force is at most that, an
+        // acceleration error of 0.025 m/s^2 on the 1 kg mass for one 1e-4 s step (q error
+        // ~ beta h^2 x 0.025 = 6e-11 m per step, ~6e-7 m summed over 10^4 steps without any
+        // cancellation): the answer stays within 1e-6 m of the reference's.
+        let scaled = NewmarkSettings {
+            predicted_residual_fraction: 1e-3,
+            ..bounded()
+        };
+        let (q_ref, reference) = duffing_pair_over_one_second(NewmarkSettings {
+            predictor: Predictor::Quadratic,
+            ..NewmarkSettings::default()
+        });
+        let (_, plain) = duffing_pair_over_one_second(bounded());
+        let (q_scaled, loaded) = loaded_duffing_over_one_second(scaled, 1.0);
+        assert_eq!(loaded.steps, reference.steps);
+        let difference = (q_scaled - q_ref).amax();
+        println!(
+            "difference {difference:e} m; residuals {} (scaled), {} (bounded), {} (reference)",
+            loaded.residual_evaluations, plain.residual_evaluations, reference.residual_evaluations
+        );
+        assert!(
+            difference < 1e-6,
+            "scaled against reference: {difference:e} m"
+        );
+        assert!(
+            loaded.residual_evaluations < plain.residual_evaluations,
+            "{} residuals against {}",
+            loaded.residual_evaluations,
+            plain.residual_evaluations
         );
     }
 

@@ -102,6 +102,17 @@ pub const NEWTON_PREDICTED: i32 = 3;
 /// wheel's set of loaded patches changes (newmark.rs `ConvergenceTest::Bounded`): the default
 /// since issue 14's session 6, which holds the accuracy table (docs/performance.md).
 pub const NEWTON_BOUNDED: i32 = 4;
+/// `newton_mode` value of the bounded prediction (as 4) with the residual it predicts after
+/// the last correction within [`PREDICTED_RESIDUAL_FRACTION`] of the smallest vertical wheel
+/// load of the step's evaluations (3.3 N at the static 33 kN), never below 1 N; the residual
+/// at an iterate is still judged at 1 N. Fewer second residuals per step; the accuracy table
+/// (docs/performance.md, session 9) compares it with the reference.
+pub const NEWTON_BOUNDED_LOAD: i32 = 5;
+/// Tolerance of `newton_mode` 5's predicted residual as a fraction of the smallest wheel load
+/// P: 1e-4, so that an unbalanced force of that size moves Q/P by about 1e-4 however far the
+/// wheel unloads (a tolerance of 1e-4 of the static load, 3.3 N, moved max Q/P at a wheel lift
+/// by 1.3 %, docs/performance.md).
+pub const PREDICTED_RESIDUAL_FRACTION: f64 = 1e-4;
 /// Longest admitted fade-in of the irregularity, m.
 pub const FADE_IN_MAX: f64 = 1000.0;
 /// Softest admitted rail lateral stiffness (per wheel), N/m, besides 0 (rigid): 1 MN/m lets a
@@ -214,7 +225,8 @@ pub struct Parameters {
     /// correction, predicted from the measured contraction rate (not within 1 % at a wheel
     /// lift); 4 = bounded prediction (default): as 3 after any correction, with the
     /// contraction rate taken as at least 0.1, and only while no wheel's set of loaded patches
-    /// changes. docs/performance.md compares them.
+    /// changes; 5 = as 4 with the predicted residual within 1e-4 of the static wheel load
+    /// instead of 1 N. docs/performance.md compares them.
     pub newton_mode: i32,
     /// Track position of the leading wheelset at t = 0, m (default 0, the track's origin): a
     /// wagon behind another starts one wagon length behind it (docs/coupling.md).
@@ -400,11 +412,11 @@ impl Parameters {
                 "0 <= rail_inclination <= 0.1 rad (1:20 = 0.05, 1:40 = 0.025)",
             );
         }
-        if !(NEWTON_FAST..=NEWTON_BOUNDED).contains(&self.newton_mode) {
+        if !(NEWTON_FAST..=NEWTON_BOUNDED_LOAD).contains(&self.newton_mode) {
             return out(
                 "newton_mode",
                 f64::from(self.newton_mode),
-                "1 (fast), 2 (the reference), 3 (predicted convergence) or 4 (bounded prediction)",
+                "1 (fast), 2 (the reference), 3 (predicted convergence), 4 (bounded prediction) or 5 (bounded prediction at 1e-4 of the wheel load)",
             );
         }
         if !(self.start_position.is_finite() && self.start_position.abs() <= START_POSITION_MAX) {
@@ -967,11 +979,16 @@ impl Simulation {
             // and above the ~1e-2 N noise floor of the contact search's iterative refinement
             // (a 1e-12 m gap tolerance on a 1e9 N/m contact), which a tighter tolerance hits.
             residual_tolerance: 1.0,
+            predicted_residual_fraction: if parameters.newton_mode == NEWTON_BOUNDED_LOAD {
+                PREDICTED_RESIDUAL_FRACTION
+            } else {
+                0.0
+            },
             // 1e-10 m: 2e-6 of the 50 micrometre static Hertz penetration.
             displacement_tolerance: 1e-10,
             convergence: match parameters.newton_mode {
                 NEWTON_PREDICTED => ConvergenceTest::Predicted,
-                NEWTON_BOUNDED => ConvergenceTest::Bounded,
+                NEWTON_BOUNDED | NEWTON_BOUNDED_LOAD => ConvergenceTest::Bounded,
                 _ => ConvergenceTest::Residual,
             },
             predictor: if parameters.newton_mode == NEWTON_REFERENCE {

@@ -651,6 +651,10 @@ impl SecondOrderSystem<N_SUPPORTED_DOF> for SupportedWagon<'_> {
     fn force_law_branch(&self) -> u64 {
         self.wagon.force_law_branch()
     }
+
+    fn load_scale(&self) -> f64 {
+        self.wagon.load_scale()
+    }
 }
 
 /// The static equilibrium of the wagon on the lumped track at t = 0: the wagon's own

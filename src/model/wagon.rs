@@ -1763,6 +1763,17 @@ impl SecondOrderSystem<N_DOF> for Wagon {
         self.accept_rail_state(t);
     }
 
+    /// The smallest vertical wheel load of the last evaluation, N (0 when a wheel lifts): the
+    /// Q/P of an unloaded wheel is as sensitive to an unbalanced force as its load is small.
+    fn load_scale(&self) -> f64 {
+        self.wheel
+            .iter()
+            .flatten()
+            .map(|w| w.force.z)
+            .fold(f64::INFINITY, f64::min)
+            .max(0.0)
+    }
+
     /// The number of loaded patches of each wheel (4 bits each, at most 15 counted) at the
     /// last evaluation: a patch appearing or vanishing (a flange patch, a wheel lifting) is a
     /// new branch of the contact force law.
