@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Generated from src/fmi2/variables.rs by fmu-pack (see README: regenerate modelDescription) -->
-<fmiModelDescription fmiVersion="2.0" modelName="RailWagon" guid="{a8f76235-237d-9672-c474-de45434dd57f}" description="Nonlinear 3-D 48-DOF railway wagon on a track with random vertical rail irregularities (Durali and Jalili)" version="0.1.0" generationTool="railwagon fmu-pack" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RailWagon" guid="{b738ba0e-19be-868d-7e26-07b127b71e3e}" description="Nonlinear 3-D 48-DOF railway wagon on a track with random vertical rail irregularities (Durali and Jalili)" version="0.1.0" generationTool="railwagon fmu-pack" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RailWagon" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m/s">
@@ -1147,8 +1147,8 @@
       <Real declaredType="Length" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 263 -->
-    <ScalarVariable name="newton_mode" valueReference="262" description="Newton iteration of each internal step (docs/performance.md): 1 = quadratic predictor, the same tolerances, 2 = the reference iteration (linear predictor, as before issue 14), 3 = also accept after one correction when the predicted residual is within tolerance (max Q/P moved by up to 1.2 % at a wheel lift), 4 = bounded prediction (default): accept after any correction when the residual predicted with a contraction rate of at least 0.1 is within tolerance and no wheel&apos;s set of loaded contact patches changed (the accuracy table holds: maxima within 0.3 %, verdicts identical)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="1" max="4" start="4"/>
+    <ScalarVariable name="newton_mode" valueReference="262" description="Newton iteration of each internal step (docs/performance.md): 1 = quadratic predictor, the same tolerances, 2 = the reference iteration (linear predictor, as before issue 14), 3 = also accept after one correction when the predicted residual is within tolerance (max Q/P moved by up to 1.2 % at a wheel lift), 4 = bounded prediction: accept after any correction when the residual predicted with a contraction rate of at least 0.1 is within 1 N and no wheel&apos;s set of loaded contact patches changed (maxima within 0.3 % of the reference, verdicts identical), 5 = as 4 with the predicted residual within 1e-4 of the smallest wheel load (3.3 N at the static load, never below 1 N; the default: maxima within 0.4 %, verdicts identical)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="5" start="5"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -16,10 +16,13 @@
 //! `fast_newton_against_the_reference_over_the_study_cases` (also run by
 //! `scripts/accuracy-table`); it must hold the 1 % and every verdict, and the short case
 //! `fast_newton_keeps_maxima_and_verdicts_on_a_short_run` checks one flange-impact run of it.
-//! The bounded prediction (`newton_mode` = 4, the default since session 6: the predicted
+//! The bounded prediction (`newton_mode` = 4, the default of sessions 6-8: the predicted
 //! convergence test with the contraction rate bounded below and only while no wheel's contact
 //! patches change) is compared the same way by `bounded_newton_against_the_reference_over_the_study_cases`
-//! and `bounded_newton_keeps_maxima_and_verdicts_on_a_short_run`.
+//! and `bounded_newton_keeps_maxima_and_verdicts_on_a_short_run`; `newton_mode` = 5 (the
+//! default since session 9: mode 4 with its predicted residual within 1e-4 of the smallest
+//! wheel load) by `load_scaled_bounded_newton_against_the_reference_over_the_study_cases` and
+//! `load_scaled_bounded_newton_keeps_maxima_and_verdicts_on_a_short_run`.
 
 use std::path::PathBuf;
 
@@ -290,11 +293,11 @@ fn maxima_failures(failures: &[String]) -> Vec<String> {
 }
 
 #[test]
-fn the_bounded_newton_iteration_is_the_default() {
-    // It holds the comparison below (docs/performance.md, session 6) with fewer residuals
-    // than `newton_mode` 1 (the default of session 5, which holds it too), so it is the
+fn the_load_scaled_bounded_newton_iteration_is_the_default() {
+    // It holds the comparison below (docs/performance.md, session 9) with fewer residuals
+    // than `newton_mode` 4 (the default of sessions 6-8, which holds it too), so it is the
     // default.
-    assert_eq!(Parameters::default().newton_mode, NEWTON_BOUNDED);
+    assert_eq!(Parameters::default().newton_mode, NEWTON_BOUNDED_LOAD);
 }
 
 #[test]

@@ -100,13 +100,13 @@ pub const NEWTON_PREDICTED: i32 = 3;
 /// `newton_mode` value of the quadratic predictor with the tolerances on the iterate after
 /// any correction, predicted with the contraction rate bounded below (0.1) and only while no
 /// wheel's set of loaded patches changes (newmark.rs `ConvergenceTest::Bounded`): the default
-/// since issue 14's session 6, which holds the accuracy table (docs/performance.md).
+/// of issue 14's sessions 6-8, which holds the accuracy table (docs/performance.md).
 pub const NEWTON_BOUNDED: i32 = 4;
 /// `newton_mode` value of the bounded prediction (as 4) with the residual it predicts after
 /// the last correction within [`PREDICTED_RESIDUAL_FRACTION`] of the smallest vertical wheel
 /// load of the step's evaluations (3.3 N at the static 33 kN), never below 1 N; the residual
-/// at an iterate is still judged at 1 N. Fewer second residuals per step; the accuracy table
-/// (docs/performance.md, session 9) compares it with the reference.
+/// at an iterate is still judged at 1 N. Fewer second residuals per step; it holds the
+/// accuracy table (docs/performance.md, session 9), and is the default since session 9.
 pub const NEWTON_BOUNDED_LOAD: i32 = 5;
 /// Tolerance of `newton_mode` 5's predicted residual as a fraction of the smallest wheel load
 /// P: 1e-4, so that an unbalanced force of that size moves Q/P by about 1e-4 however far the
@@ -223,10 +223,10 @@ pub struct Parameters {
     /// linearly from the last two; both accept on the residual at the iterate and the
     /// correction from it; 3 = as 1 with the tolerances on the iterate after the last
     /// correction, predicted from the measured contraction rate (not within 1 % at a wheel
-    /// lift); 4 = bounded prediction (default): as 3 after any correction, with the
-    /// contraction rate taken as at least 0.1, and only while no wheel's set of loaded patches
-    /// changes; 5 = as 4 with the predicted residual within 1e-4 of the static wheel load
-    /// instead of 1 N. docs/performance.md compares them.
+    /// lift); 4 = bounded prediction: as 3 after any correction, with the contraction rate
+    /// taken as at least 0.1, and only while no wheel's set of loaded patches changes; 5 (the
+    /// default) = as 4 with the predicted residual within 1e-4 of the smallest wheel load
+    /// (never below 1 N) instead of 1 N. docs/performance.md compares them.
     pub newton_mode: i32,
     /// Track position of the leading wheelset at t = 0, m (default 0, the track's origin): a
     /// wagon behind another starts one wagon length behind it (docs/coupling.md).
@@ -261,7 +261,7 @@ impl Default for Parameters {
             track_model: TRACK_RIGID,
             track_support_file: "track/ballasted_uic60.txt".to_string(),
             rail_inclination: 0.05,
-            newton_mode: NEWTON_BOUNDED,
+            newton_mode: NEWTON_BOUNDED_LOAD,
             start_position: 0.0,
         }
     }
@@ -416,7 +416,7 @@ impl Parameters {
             return out(
                 "newton_mode",
                 f64::from(self.newton_mode),
-                "1 (fast), 2 (the reference), 3 (predicted convergence), 4 (bounded prediction) or 5 (bounded prediction at 1e-4 of the wheel load)",
+                "1 (fast), 2 (the reference), 3 (predicted convergence), 4 (bounded prediction) or 5 (bounded prediction at 1e-4 of the smallest wheel load)",
             );
         }
         if !(self.start_position.is_finite() && self.start_position.abs() <= START_POSITION_MAX) {
