@@ -1,6 +1,7 @@
 //! One accuracy-table case with a chosen `newton_mode`: prints the maxima the comparison of
 //! tests/fast_mode_accuracy.rs uses, residuals per step and CPU time.
-//! `cargo run --release --example newton_probe speed grade irregularity distance newton_mode [normal_contact]`
+//! `cargo run --release --example newton_probe speed grade irregularity distance newton_mode [normal_contact] [mu_perturbation]`
+//! (`mu_perturbation` k: the friction coefficient 0.5 (1 + k eps), the accuracy table's noise floor with k = 4)
 use std::path::PathBuf;
 
 use railwagon::model::simulation::{Parameters, Simulation, StepOutcome};
@@ -26,6 +27,7 @@ fn main() {
         rail_irregularity: irr as i32,
         newton_mode: mode as i32,
         normal_contact: num(6, defaults.normal_contact as f64) as i32,
+        mu: defaults.mu * (1.0 + num(7, 0.0) * f64::EPSILON),
         ..defaults
     };
     let resources = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("resources");
