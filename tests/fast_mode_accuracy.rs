@@ -325,11 +325,17 @@ fn fast_newton_against_the_reference_over_the_study_cases() {
 /// round-off level: its maxima are printed (the row after it: the reference against itself so
 /// perturbed) but only its verdicts and first trip times are asserted.
 fn newton_table_against_the_reference(newton_mode: i32) {
+    newton_table_over(newton_mode, &[1, 4], &[40.0, 100.0], true);
+}
+
+/// [`newton_table_against_the_reference`] over `grades` x similar, dissimilar x `speeds`; with
+/// `assert_maxima` false only the verdicts and first trip times are asserted (the maxima printed).
+fn newton_table_over(newton_mode: i32, grades: &[i32], speeds: &[f64], assert_maxima: bool) {
     let mut failures = Vec::new();
     let mut chaotic = Vec::new();
-    for grade in [1, 4] {
+    for &grade in grades {
         for irregularity in [1, 2] {
-            for speed in [40.0, 100.0] {
+            for &speed in speeds {
                 let run = |mode, mu| run_newton(mode, speed, grade, irregularity, 200.0, mu);
                 let reference = run(NEWTON_REFERENCE, 0.5);
                 let compare = |summary: &Summary| {
@@ -337,7 +343,7 @@ fn newton_table_against_the_reference(newton_mode: i32) {
                 };
                 let found = compare(&run(newton_mode, 0.5));
                 let noise = compare(&run(NEWTON_REFERENCE, 0.5 * (1.0 + 4.0 * f64::EPSILON)));
-                if maxima_failures(&noise).is_empty() {
+                if assert_maxima && maxima_failures(&noise).is_empty() {
                     failures.extend(found);
                 } else {
                     chaotic.extend(maxima_failures(&noise));
@@ -388,6 +394,22 @@ fn load_scaled_bounded_newton_against_the_reference_over_the_study_cases() {
     // `newton_table_against_the_reference`.
     header_for("reference Newton iteration / newton_mode 5");
     newton_table_against_the_reference(NEWTON_BOUNDED_LOAD);
+}
+
+#[test]
+#[ignore = "108 runs of 200 m, about 4 minutes; the sweep of docs/performance.md, session 9"]
+fn load_scaled_bounded_newton_against_the_reference_over_every_grade() {
+    // Beyond the table: grades 1-6, 40, 70 and 100 m/s, similar and dissimilar: every
+    // verdict and first trip time asserted, the maxima printed (measured: all within 0.4 % but
+    // flange impacts at wheel lifts on dissimilar grades 1-2 at 70-100 m/s, e.g. peak N at
+    // 70 m/s grade 1 +1.21 %, where mode 4 gives +1.30 %; docs/performance.md, session 9).
+    header_for("reference Newton iteration / newton_mode 5");
+    newton_table_over(
+        NEWTON_BOUNDED_LOAD,
+        &[1, 2, 3, 4, 5, 6],
+        &[40.0, 70.0, 100.0],
+        false,
+    );
 }
 
 #[test]
