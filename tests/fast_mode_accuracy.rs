@@ -491,7 +491,8 @@ fn round_off_sensitivity_of_the_maxima() {
     // The reference against itself with mu changed in its last bits (0.5 (1 + 4 eps)): what a
     // change of the numerics at round-off level does to the maxima over 200 m. Measured on
     // today's track (session 9): no change in 4 digits except at 100 m/s grade 1 dissimilar,
-    // which is chaotic at that level (max Q/P -16.8 %, peak N -3.0 %); the comparisons above
+    // which is chaotic at that level (sum Q/P -3.2 % with newton_mode 5, max Q/P -16.8 % with
+    // mode 4); the comparisons above
     // assert only the verdicts of such a case. Asserted here: every verdict and first trip
     // time holds under round-off, and the maxima of every case but that one within 1 %.
     header();
