@@ -118,6 +118,10 @@ fn describe(s: &CreepSolver, reference: &CreepForce, case: &(f64, f64, Creepage)
 }
 
 fn main() {
+    if std::env::args().nth(1).as_deref() == Some("table") {
+        table_on_the_wagon_grid();
+        return;
+    }
     let mut all = Vec::new();
     let mut no_spin = Vec::new();
     for &(a, b) in &PATCHES {
@@ -163,7 +167,7 @@ fn main() {
         t_polach.0, t_polach.1
     );
     println!(
-        "FASTSIM table (20 x 20):  {:.3} us/call wall, {:.3} us/call cpu (built in {:.2} s)",
+        "creep_model 3 (on 20 x 20): {:.3} us/call wall, {:.3} us/call cpu (built in {:.2} s)",
         t_table.0, t_table.1, t_build
     );
     println!(
@@ -221,7 +225,7 @@ fn main() {
     let (max_ns, rms_ns, w_ns) = deviation(&table, &ref_no_spin, &no_spin);
     let (max_all, rms_all, w_all) = deviation(&table, &reference, &all);
     println!();
-    println!("FASTSIM table (20 x 20) deviation from FASTSIM 320 x 320, |dF| / (mu N):");
+    println!("creep_model 3 on FASTSIM 20 x 20 (its full-adhesion case in closed form) against FASTSIM 320 x 320, |dF| / (mu N):");
     println!(
         "  without spin ({} cases): max {max_ns:.4}, rms {rms_ns:.4}",
         no_spin.len()
@@ -303,5 +307,73 @@ fn main() {
             f.spin_moment / (MU * N * c),
             p.spin_moment / (MU * N * c)
         );
+    }
+}
+
+/// `creep_model` 3 on the wagon's grid (FASTSIM 10 x 10, as `Simulation` builds it): its
+/// build time and size, its cost per call against FASTSIM 10 x 10 where the closed-form
+/// full-adhesion case serves (normalised creepages up to 0.05) and where it declines (0.1 to
+/// 1.2: the test's cost on top of FASTSIM), and its deviation from FASTSIM (issue 14,
+/// docs/performance.md, session 9). `cargo run --release --example creep_bench table`.
+fn table_on_the_wagon_grid() {
+    let t0 = Instant::now();
+    let table = CreepSolver::new(CreepModel::FastsimTable, DEFAULT_NX, DEFAULT_NY).expect("grid");
+    let build = t0.elapsed().as_secs_f64();
+    let fastsim = CreepSolver::new(CreepModel::Fastsim, DEFAULT_NX, DEFAULT_NY).expect("grid");
+    println!("{table:?}: built in {:.1} us", build * 1e6);
+    // a/b of the wagon's tread patches (0.5 to 3, examples/creep_range.rs).
+    let patches = [(3e-3, 6e-3), (5e-3, 5e-3), (7e-3, 3.1e-3), (8e-3, 2.7e-3)];
+    let sweep = |levels: &[f64]| {
+        let mut cases = Vec::new();
+        for &(a, b) in &patches {
+            let k = kalker_coefficients(a / b, NU);
+            let c = f64::sqrt(a * b);
+            let unit = MU * N / (G * c * c);
+            for &x in levels {
+                for &l in levels {
+                    for &s in levels {
+                        cases.push((
+                            a,
+                            b,
+                            Creepage {
+                                longitudinal: x * unit / k.c11,
+                                lateral: l * unit / k.c22,
+                                spin: s * unit / (c * k.c23),
+                            },
+                        ));
+                    }
+                }
+            }
+        }
+        cases
+    };
+    // Normalised creepages up to 0.05 per axis (most in full adhesion) and 0.1 to 1.2
+    // (slipping), split by whether the closed form serves them.
+    let mut cases = sweep(&[-0.05, -0.031, -0.017, -0.006, 0.0, 0.009, 0.023, 0.04]);
+    cases.extend(sweep(&[-1.2, -0.7, -0.35, -0.15, 0.1, 0.25, 0.5, 0.9]));
+    let (served, declined): (Vec<_>, Vec<_>) = cases
+        .into_iter()
+        .partition(|(a, b, c)| table.in_full_adhesion(*a, *b, G, NU, MU, N, c));
+    for (name, cases) in [
+        ("served in closed form (no cell slips)", &served),
+        ("declined (FASTSIM runs after the test)", &declined),
+    ] {
+        let reference: Vec<CreepForce> = cases
+            .iter()
+            .map(|(a, b, c)| eval(&fastsim, *a, *b, c))
+            .collect();
+        let (max, _, _) = deviation(&table, &reference, cases);
+        println!(
+            "{name}: {} cases, max |dF| / (mu N) against FASTSIM {max:.1e}",
+            cases.len()
+        );
+        for round in 0..3 {
+            let tf = time_per_call(&fastsim, cases);
+            let tt = time_per_call(&table, cases);
+            println!(
+                "  round {round}: FASTSIM {:.3} us/call cpu ({:.3} wall), creep_model 3 {:.3} us/call cpu ({:.3} wall)",
+                tf.1, tf.0, tt.1, tt.0
+            );
+        }
     }
 }
