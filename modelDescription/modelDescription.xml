@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Generated from src/fmi2/variables.rs by fmu-pack (see README: regenerate modelDescription) -->
-<fmiModelDescription fmiVersion="2.0" modelName="RailWagon" guid="{d386b350-334a-e19a-87c8-92131c4c3356}" description="Nonlinear 3-D 48-DOF railway wagon on a track with random vertical rail irregularities (Durali and Jalili)" version="0.1.0" generationTool="railwagon fmu-pack" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RailWagon" guid="{2089eaa4-987a-9663-377a-9b2599d97e81}" description="Nonlinear 3-D 48-DOF railway wagon on a track with random vertical rail irregularities (Durali and Jalili)" version="0.1.0" generationTool="railwagon fmu-pack" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RailWagon" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m/s">
@@ -151,8 +151,8 @@
       <String start="profiles/uic60.txt"/>
     </ScalarVariable>
     <!-- index 14 -->
-    <ScalarVariable name="creep_model" valueReference="13" description="Tangential contact model: 1 = FASTSIM (Kalker), 2 = Polach, 3 = FASTSIM with its full-adhesion case in closed form (the same forces)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="1" max="3" start="1"/>
+    <ScalarVariable name="creep_model" valueReference="13" description="Tangential contact model: 1 = FASTSIM (Kalker; the reference), 2 = Polach, 3 = FASTSIM with its full-adhesion case in closed form (the same forces to round-off, fewer instructions; the default)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="3" start="3"/>
     </ScalarVariable>
     <!-- index 15 -->
     <ScalarVariable name="normal_contact" valueReference="14" description="Normal contact model: 1 = Hertz at the deepest point (eq. 6, the paper&apos;s), 2 = semi-Hertzian patch from the real gap (conformal or worn profiles, about 5x slower), 3 = strips, continuous in the wheel&apos;s position by construction (default)" causality="parameter" variability="fixed" initial="exact">

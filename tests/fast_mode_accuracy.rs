@@ -1,5 +1,5 @@
 //! The faster creep option against the reference (issue 14, docs/performance.md): the same run
-//! with `creep_model` = 3 and = 1 (FASTSIM per patch, the reference and the default). The
+//! with `creep_model` = 3 (the default since session 9) and = 1 (FASTSIM per patch, the reference). The
 //! issue's constraint for a fast *default* is every maximum within 1 % and every verdict the
 //! same over grade 1 and 4, similar and dissimilar, 40 and 100 m/s, 200 m each (the ignored
 //! test `tabulated_creep_against_fastsim_over_the_study_cases`, run by
@@ -8,11 +8,11 @@
 //! mu N already moves a maximum by 1.65 %); since then it is FASTSIM with its full-adhesion
 //! case in closed form, FASTSIM's force to round-off, and holds every maximum to 0.00 % except
 //! in the case that round-off alone moves (100 m/s grade 1 dissimilar), where only the
-//! verdicts are asserted. FASTSIM stays the default (the integrator decides). The noise
+//! verdicts are asserted; so it is the default (`closed_form_adhesion_is_the_default`). The noise
 //! floor of the comparison, the reference against itself with mu changed in its last bits,
 //! is the ignored test `round_off_sensitivity_of_the_maxima`.
 //!
-//! The fast Newton iteration (`newton_mode` = 1, the quadratic predictor, src/model/newmark.rs)
+//! The Newton comparisons run the default creep model. The fast Newton iteration (`newton_mode` = 1, the quadratic predictor, src/model/newmark.rs)
 //! against the reference iteration (`newton_mode` = 2) over the same cases is the ignored test
 //! `fast_newton_against_the_reference_over_the_study_cases` (also run by
 //! `scripts/accuracy-table`); it must hold the 1 % and every verdict, and the short case
@@ -414,10 +414,11 @@ fn load_scaled_bounded_newton_against_the_reference_over_every_grade() {
 }
 
 #[test]
-fn fastsim_stays_the_default() {
-    // The default is the integrator's decision (module doc: `creep_model` 3 now holds the
-    // comparison); until it is changed, FASTSIM per patch stays.
-    assert_eq!(Parameters::default().creep_model, CREEP_FASTSIM);
+fn closed_form_adhesion_is_the_default() {
+    // `creep_model` 3 holds the comparison (every maximum within 0.00 % outside the chaotic
+    // case, docs/performance.md, session 9) with 6-10 % fewer instructions per step: FASTSIM's
+    // forces to round-off, so it is the default; FASTSIM per patch (1) stays the reference.
+    assert_eq!(Parameters::default().creep_model, CREEP_FASTSIM_TABLE);
 }
 
 /// The failures of a comparison that are about verdicts (tripped or not, first trip time).

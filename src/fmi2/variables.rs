@@ -296,7 +296,7 @@ fn build() -> Vec<Variable> {
         Variable::parameter(
             "creep_model",
             Type::Integer,
-            "Tangential contact model: 1 = FASTSIM (Kalker), 2 = Polach, 3 = FASTSIM with its full-adhesion case in closed form (the same forces)",
+            "Tangential contact model: 1 = FASTSIM (Kalker; the reference), 2 = Polach, 3 = FASTSIM with its full-adhesion case in closed form (the same forces to round-off, fewer instructions; the default)",
             Some(f64::from(simulation::CREEP_FASTSIM)),
             Some(f64::from(simulation::CREEP_FASTSIM_TABLE)),
             P::Integer(|p| p.creep_model, |p, v| p.creep_model = v),

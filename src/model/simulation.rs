@@ -80,7 +80,7 @@ pub const CREEP_FASTSIM: i32 = 1;
 /// `creep_model` value of Polach's method.
 pub const CREEP_POLACH: i32 = 2;
 /// `creep_model` value of FASTSIM with its full-adhesion case in closed form (the same forces
-/// to round-off; `CreepModel::FastsimTable`).
+/// to round-off; `CreepModel::FastsimTable`): the default since issue 14's session 9.
 pub const CREEP_FASTSIM_TABLE: i32 = 3;
 /// `normal_contact` value of Hertz at the deepest point (the paper's eq. 6).
 pub const NORMAL_HERTZ: i32 = 1;
@@ -184,8 +184,9 @@ pub struct Parameters {
     pub wheel_profile: String,
     /// Rail profile file (y, z in mm), relative to resources/ or absolute.
     pub rail_profile: String,
-    /// Tangential contact model: 1 FASTSIM (default), 2 Polach, 3 FASTSIM with its
-    /// full-adhesion case in closed form.
+    /// Tangential contact model: 1 FASTSIM (the reference), 2 Polach, 3 FASTSIM with its
+    /// full-adhesion case in closed form (the default since session 9: FASTSIM's forces to
+    /// round-off, fewer instructions).
     pub creep_model: i32,
     /// Normal contact model: 1 Hertz at the deepest point (eq. 6, the paper's), 2 semi-Hertzian
     /// patch from the real gap (conformal and worn profiles; ~5x slower), 3 strips, continuous
@@ -251,7 +252,7 @@ impl Default for Parameters {
             vehicle_file: "vehicle/passenger_wagon.txt".to_string(),
             wheel_profile: "profiles/s1002.txt".to_string(),
             rail_profile: "profiles/uic60.txt".to_string(),
-            creep_model: CREEP_FASTSIM,
+            creep_model: CREEP_FASTSIM_TABLE,
             normal_contact: NORMAL_STRIPS,
             rail_lateral_stiffness: 0.0,
             speed_mode: SPEED_MODE_PARAMETER,
