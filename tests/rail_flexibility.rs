@@ -112,12 +112,15 @@ fn zero_rail_stiffness_is_the_rigid_model_bit_for_bit() {
     // is the same with either contact law, and Hertz keeps its bits (the contact search's
     // scan in chunks, issue 14, visits the same samples). And they are the reference Newton
     // iteration's (`newton_mode` = 2), the only one until issue 14 made the fast one the
-    // default: the rigid path is the same with either iteration.
+    // default: the rigid path is the same with either iteration. And FASTSIM per patch's
+    // (`creep_model` = 1), the default until session 9 made its closed-form full-adhesion case
+    // (`creep_model` = 3, the same forces to round-off, not to the bit) the default.
     let parameters = Parameters {
         rail_lateral_stiffness: 0.0,
         spectrum_unit: 2,
         normal_contact: railwagon::model::simulation::NORMAL_HERTZ,
         newton_mode: railwagon::model::simulation::NEWTON_REFERENCE,
+        creep_model: railwagon::model::simulation::CREEP_FASTSIM,
         ..Parameters::default()
     };
     assert_eq!(

@@ -33,6 +33,8 @@ fn rigid_track_model_is_the_rigid_model_bit_for_bit() {
         spectrum_unit: 2,
         normal_contact: railwagon::model::simulation::NORMAL_HERTZ,
         newton_mode: railwagon::model::simulation::NEWTON_REFERENCE,
+        // FASTSIM per patch, whose bits these are (the default until session 9).
+        creep_model: railwagon::model::simulation::CREEP_FASTSIM,
         ..Parameters::default()
     };
     assert_eq!(

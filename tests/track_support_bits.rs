@@ -10,7 +10,7 @@ use common::state_hash;
 use std::path::PathBuf;
 
 use railwagon::model::simulation::{
-    Parameters, Simulation, NEWTON_REFERENCE, NORMAL_HERTZ, TRACK_LUMPED,
+    Parameters, Simulation, CREEP_FASTSIM, NEWTON_REFERENCE, NORMAL_HERTZ, TRACK_LUMPED,
 };
 
 #[test]
@@ -19,11 +19,13 @@ fn lumped_track_bits_are_those_recorded_with_the_matrices_on_the_stack() {
     // were recorded with Hertz at the deepest point (`normal_contact` = 1), the default normal
     // contact until issue 11 made the strip contact the default: storage does not depend on
     // the contact law, and Hertz keeps its bits. Likewise with the reference Newton iteration
-    // (`newton_mode` = 2), the only one until issue 14 made the fast one the default.
+    // (`newton_mode` = 2), the only one until issue 14 made the fast one the default, and with
+    // FASTSIM per patch (`creep_model` = 1), the default until session 9.
     let parameters = Parameters {
         track_model: TRACK_LUMPED,
         normal_contact: NORMAL_HERTZ,
         newton_mode: NEWTON_REFERENCE,
+        creep_model: CREEP_FASTSIM,
         ..Parameters::default()
     };
     let resources = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("resources");
