@@ -568,20 +568,7 @@ impl CreepSolver {
         normal_force: f64,
         creepage: &Creepage,
     ) -> CreepForce {
-        let valid = a > 0.0
-            && b > 0.0
-            && normal_force > 0.0
-            && mu > 0.0
-            && shear_modulus > 0.0
-            && a.is_finite()
-            && b.is_finite()
-            && normal_force.is_finite()
-            && mu.is_finite()
-            && shear_modulus.is_finite()
-            && creepage.longitudinal.is_finite()
-            && creepage.lateral.is_finite()
-            && creepage.spin.is_finite();
-        if !valid {
+        if !patch_is_loaded(a, b, shear_modulus, mu, normal_force, creepage) {
             return CreepForce::default();
         }
         let k = kalker_coefficients(a / b, poisson_ratio);
@@ -617,14 +604,8 @@ impl CreepSolver {
         normal_force: f64,
         creepage: &Creepage,
     ) -> bool {
-        let valid = a > 0.0
-            && b > 0.0
-            && normal_force > 0.0
-            && mu > 0.0
-            && shear_modulus > 0.0
-            && (a * b * normal_force * mu * shear_modulus).is_finite();
         match self.table.as_ref() {
-            Some(t) if valid => {
+            Some(t) if patch_is_loaded(a, b, shear_modulus, mu, normal_force, creepage) => {
                 let k = kalker_coefficients(a / b, poisson_ratio);
                 t.forces(a, b, shear_modulus, &k, mu, normal_force, creepage)
                     .is_some()
@@ -899,6 +880,27 @@ fn fastsim_pairs(g: &PairGrid, j0: usize) -> [[f64; PAIR_LANES]; 4] {
         da[l] = dx[l] * dy;
     }
     [sfx, sfy, smz, da]
+}
+
+/// Whether [`CreepSolver::forces`] has a patch to solve: positive, finite semi-axes, shear
+/// modulus, friction coefficient and normal force, and finite creepages (else zero force).
+fn patch_is_loaded(
+    a: f64,
+    b: f64,
+    shear_modulus: f64,
+    mu: f64,
+    normal_force: f64,
+    creepage: &Creepage,
+) -> bool {
+    let positive = |x: f64| x > 0.0 && x.is_finite();
+    positive(a)
+        && positive(b)
+        && positive(normal_force)
+        && positive(mu)
+        && positive(shear_modulus)
+        && creepage.longitudinal.is_finite()
+        && creepage.lateral.is_finite()
+        && creepage.spin.is_finite()
 }
 
 /// Cells of the full-adhesion test side by side (one AVX2 vector of f64).
