@@ -167,6 +167,12 @@ pub(super) fn block<T>(v: &[T], from: usize) -> &[T; LANES] {
     v[from..from + LANES].try_into().expect("a block of LANES")
 }
 
+/// The `N` values of `v` from `from` on, as [`block`] for another length.
+#[inline(always)]
+pub(super) fn block_of<const N: usize>(v: &[f64], from: usize) -> &[f64; N] {
+    v[from..from + N].try_into().expect("a block of N")
+}
+
 /// `Frame::envelope`'s (u, z), lane by lane. Called through `simd::dispatch` (out of line:
 /// on its own the compiler vectorises it, two lanes per SSE2 or four per AVX2 instruction;
 /// inlined into the search it did not).

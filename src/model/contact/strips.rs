@@ -279,30 +279,83 @@ fn interval_clear(g0: f64, g1: f64, d0: f64, d1: f64) -> bool {
     g0.min(g1) > dip
 }
 
-/// Node gaps evaluated per call of the gap cache when a sample is missing.
+/// Whether each of `LANES` consecutive intervals is clear as the walk of
+/// [`WheelRailContact::strip_patches`] tests it (a non-finite node gap, or
+/// [`interval_clear`] with the sampled second differences), from the gaps of samples
+/// k - 1 .. k + `LANES` + 2. Called through `simd::dispatch`; written without branches (the
+/// short-circuits, `is_finite` and `f64::max` kept it scalar), each lane the same answer as
+/// `interval_clear`: where both second differences are finite their larger magnitude is
+/// `max`'s, and where both gaps are finite their smaller is `min`'s.
+#[inline(always)]
+fn clear_block(g: &[f64; GAP_PAD]) -> [bool; batch::LANES] {
+    let finite = |x: f64| x.abs() < f64::INFINITY;
+    let mut clear = [false; batch::LANES];
+    for (j, c) in clear.iter_mut().enumerate() {
+        let (gm, g0, g1, g2) = (g[j], g[j + 1], g[j + 2], g[j + 3]);
+        let (d0, d1) = (gm - 2.0 * g0 + g1, g0 - 2.0 * g1 + g2);
+        let (a0, a1) = (d0.abs(), d1.abs());
+        let larger = if a0 > a1 { a0 } else { a1 };
+        let dip = if finite(d0) & finite(d1) {
+            0.5 * larger + DIP_MARGIN
+        } else {
+            SKIP_GAP
+        };
+        let lower = if g0 < g1 { g0 } else { g1 };
+        *c = !(finite(g0) & finite(g1)) | (lower > dip);
+    }
+    clear
+}
+
 /// Node gaps evaluated at a time when the walk leaves the held ones.
 const GAP_REFILL: usize = 8;
-/// Node gaps the cache can hold, and how many of them lie below the first one asked for
-/// (the window's start moves down by 1-7 samples in 99 % of the calls of the bench case).
-const GAP_CAPACITY: usize = 96;
-const GAP_BELOW: usize = 16;
+/// Node gaps evaluated below the window's start from the first fill on: the start's
+/// extension (`extend_start`) reads 1-7 samples below it in 99 % of the calls of the bench
+/// case, and a miss costs a call and a refill of 8 (callgrind, instructions per bench step:
+/// 3 below 237.9 k, 4 236.5 k, 5 236.4 k, 8 237.4 k, 11 239.1 k).
+const GAP_EXTEND: usize = 5;
+/// Node gaps the cache can hold, and the room below the first fill for a deeper extension.
+/// A window that holds both a tread and a flange minimum spans about 90 samples (the range
+/// table's union): with 96 the cache moved on past its end and the walk lost its flags
+/// there.
+const GAP_CAPACITY: usize = 192;
+const GAP_BELOW: usize = 8;
 
 /// The node gaps of one strip contact call, evaluated in blocks
 /// ([`WheelRailContact::node_gaps`]) the first time the walk over the intervals asks for
 /// them, and held while the walk goes on: the same values as sample by sample, each
-/// evaluated once.
+/// evaluated once. With them, whether each interval of the first held range is clear
+/// ([`interval_clear`] as the walk applies it), computed for all of them at once
+/// ([`clear_block`], vectorised): the walk then reads a flag per interval.
 struct GapCache {
     /// Wheel sample index of `g[0]`.
     origin: usize,
     /// The samples `lo .. hi` are held, at `g[lo - origin ..]`.
     lo: usize,
     hi: usize,
-    g: [f64; GAP_CAPACITY],
+    /// The intervals `flag_lo .. flag_hi` have their flag, at `clear[k - origin]`.
+    flag_lo: usize,
+    flag_hi: usize,
+    /// `GAP_PAD` values after the capacity, so that every block of flags reads whole arrays.
+    g: [f64; GAP_CAPACITY + GAP_PAD],
+    clear: [bool; GAP_CAPACITY + GAP_PAD],
 }
 
+/// Room after the held gaps for the last block of flags: `LANES` intervals read `LANES` + 3 gaps.
+const GAP_PAD: usize = batch::LANES + 3;
+
 impl GapCache {
-    /// The gaps of samples `from .. to` (clipped to the wheel table and the capacity).
-    fn new(c: &WheelRailContact, f: &Frame, rail_z: f64, from: usize, to: usize) -> GapCache {
+    /// The gaps of samples `from .. to` (clipped to the wheel table and the capacity), and
+    /// the flags of the intervals among them that have all four gaps the walk's test reads
+    /// (k - 1 .. k + 2 held) with k + 2 <= `last` (beyond, the walk reads NaN for the gap
+    /// k + 2: those intervals are tested one at a time).
+    fn new(
+        c: &WheelRailContact,
+        f: &Frame,
+        rail_z: f64,
+        from: usize,
+        to: usize,
+        last: usize,
+    ) -> GapCache {
         let origin = from.saturating_sub(GAP_BELOW);
         let to = to
             .min(origin + GAP_CAPACITY)
@@ -312,10 +365,38 @@ impl GapCache {
             origin,
             lo: from,
             hi: to,
-            g: [0.0; GAP_CAPACITY],
+            flag_lo: 0,
+            flag_hi: 0,
+            g: [0.0; GAP_CAPACITY + GAP_PAD],
+            clear: [false; GAP_CAPACITY + GAP_PAD],
         };
         c.node_gaps_all(f, rail_z, from, &mut cache.g[from - origin..to - origin]);
+        let (k_lo, k_hi) = (from + 1, to.saturating_sub(2).min(last.saturating_sub(1)));
+        if k_lo < k_hi {
+            let mut k = k_lo;
+            while k < k_hi {
+                let at = k - origin;
+                let g = batch::block_of::<{ GAP_PAD }>(&cache.g, at - 1);
+                let flags = crate::simd::dispatch(
+                    #[inline(always)]
+                    || clear_block(g),
+                );
+                cache.clear[at..at + batch::LANES].copy_from_slice(&flags);
+                k += batch::LANES;
+            }
+            (cache.flag_lo, cache.flag_hi) = (k_lo, k_hi);
+        }
         cache
+    }
+
+    /// Whether interval k (samples k, k + 1) is clear, if its flag is held.
+    #[inline(always)]
+    fn flag(&self, k: usize) -> Option<bool> {
+        if k >= self.flag_lo && k < self.flag_hi {
+            Some(self.clear[k - self.origin])
+        } else {
+            None
+        }
     }
 
     /// The node gap of wheel sample `i` (the scan's: linear rail, +inf where the wheel
@@ -349,6 +430,7 @@ impl GapCache {
             let to = (i + GAP_REFILL).min(n);
             c.node_gaps_all(f, rail_z, i, &mut self.g[i - o..to - o]);
             (self.origin, self.lo, self.hi) = (o, i, to);
+            (self.flag_lo, self.flag_hi) = (0, 0);
             return self.g[i - o];
         } else {
             // Below the held range's room (a window's start extended far down) or past the
@@ -479,10 +561,10 @@ impl WheelRailContact {
         let Some((f, reach_lo, last, mut lo, hi)) = self.strip_span(side, pose, narrow) else {
             return;
         };
-        let mut cache = GapCache::new(self, &f, rail_z, lo.saturating_sub(2).max(reach_lo), hi + 2);
-        let mut gap = |i: usize| cache.get(self, &f, rail_z, i);
+        let from = lo.saturating_sub(GAP_EXTEND).max(reach_lo);
+        let mut cache = GapCache::new(self, &f, rail_z, from, hi + 2, last);
         if narrow {
-            lo = extend_start(lo, reach_lo, last, &mut gap);
+            lo = extend_start(lo, reach_lo, last, &mut |i| cache.get(self, &f, rail_z, i));
         }
         let st = &self.strips;
         let mut runs = Runs {
@@ -492,23 +574,45 @@ impl WheelRailContact {
         };
         // The strips [a, b) of the intervals not clear since the last clear one.
         let (mut seg_a, mut seg_b) = (0usize, 0usize);
-        // Interval k = (k, k + 1) with the gaps at k - 1 .. k + 2.
-        let mut gm = if lo > reach_lo { gap(lo - 1) } else { f64::NAN };
-        let mut g0 = gap(lo);
-        let mut g1 = gap(lo + 1);
+        // Interval k = (k, k + 1), its test reading the gaps at k - 1 .. k + 2 (NaN for
+        // k - 1 below the reach and k + 2 past it): a held flag, else one at a time.
         let mut k = lo;
         while k < last {
-            let g2 = if k + 2 <= last { gap(k + 2) } else { f64::NAN };
-            let clear = !(g0.is_finite() && g1.is_finite())
-                || interval_clear(g0, g1, gm - 2.0 * g0 + g1, g0 - 2.0 * g1 + g2);
+            let clear = match cache.flag(k) {
+                Some(clear) => clear,
+                None => {
+                    let gm = if k > reach_lo {
+                        cache.get(self, &f, rail_z, k - 1)
+                    } else {
+                        f64::NAN
+                    };
+                    let g0 = cache.get(self, &f, rail_z, k);
+                    let g1 = cache.get(self, &f, rail_z, k + 1);
+                    let g2 = if k + 2 <= last {
+                        cache.get(self, &f, rail_z, k + 2)
+                    } else {
+                        f64::NAN
+                    };
+                    !(g0.is_finite() && g1.is_finite())
+                        || interval_clear(g0, g1, gm - 2.0 * g0 + g1, g0 - 2.0 * g1 + g2)
+                }
+            };
             if clear {
                 self.add_strips(&f, rail_z, seg_a, seg_b, &mut runs);
                 seg_b = seg_a;
                 runs.open = false;
                 // Past the window: stop once clear with the gap not falling outwards.
-                let falling_outwards = g2 < g1;
-                if k + 1 >= hi && !falling_outwards {
-                    break;
+                if k + 1 >= hi {
+                    let g1 = cache.get(self, &f, rail_z, k + 1);
+                    let g2 = if k + 2 <= last {
+                        cache.get(self, &f, rail_z, k + 2)
+                    } else {
+                        f64::NAN
+                    };
+                    let falling_outwards = g2 < g1;
+                    if !falling_outwards {
+                        break;
+                    }
                 }
             } else {
                 let (a, b) = st.of(k);
@@ -518,9 +622,6 @@ impl WheelRailContact {
                 }
                 seg_b = b;
             }
-            gm = g0;
-            g0 = g1;
-            g1 = g2;
             k += 1;
         }
         self.add_strips(&f, rail_z, seg_a, seg_b, &mut runs);
@@ -806,6 +907,59 @@ mod tests {
         }
         // The merge and the patch description are not what the batching changed.
         c.patches_from_runs(&f, &mut runs, out);
+    }
+
+    #[test]
+    fn clear_block_is_the_walk_test_lane_by_lane() {
+        // The vectorised flags against the walk's own test (`interval_clear` after the
+        // finiteness check) on gaps that exercise every branch: clear and touching
+        // intervals, equal gaps, signed zeros, an infinite gap (a sample that cannot
+        // touch), NaN (outside the reach) and second differences at the dip's edge.
+        let values = [
+            -1e-5,
+            0.0,
+            -0.0,
+            2e-7,
+            1e-6,
+            1.5e-6,
+            3e-6,
+            5e-5,
+            2.9e-4,
+            3.1e-4,
+            1e-3,
+            f64::INFINITY,
+            f64::NAN,
+            -f64::INFINITY,
+        ];
+        let n = values.len();
+        let mut compared = 0;
+        let mut clear_seen = [false; 2];
+        for seed in 0..4000usize {
+            // Gaps drawn from the values by a fixed index pattern (every combination of
+            // neighbours occurs over the seeds).
+            let mut g = [0.0f64; GAP_PAD];
+            for (i, x) in g.iter_mut().enumerate() {
+                *x = values[(seed / n.pow((i % 3) as u32) + 7 * i + seed * i) % n];
+            }
+            let flags = crate::simd::dispatch(
+                #[inline(always)]
+                || clear_block(&g),
+            );
+            let base = crate::simd::baseline(
+                #[inline(always)]
+                || clear_block(&g),
+            );
+            for j in 0..batch::LANES {
+                let (gm, g0, g1, g2) = (g[j], g[j + 1], g[j + 2], g[j + 3]);
+                let walk = !(g0.is_finite() && g1.is_finite())
+                    || interval_clear(g0, g1, gm - 2.0 * g0 + g1, g0 - 2.0 * g1 + g2);
+                assert_eq!(flags[j], walk, "{gm:e} {g0:e} {g1:e} {g2:e}");
+                assert_eq!(base[j], walk, "{gm:e} {g0:e} {g1:e} {g2:e}");
+                clear_seen[usize::from(walk)] = true;
+                compared += 1;
+            }
+        }
+        assert!(compared > 30_000 && clear_seen == [true, true]);
     }
 
     #[test]
