@@ -232,35 +232,6 @@ impl StripTable {
     }
 }
 
-/// The window's start moved down while the interval below it may touch or its gap falls
-/// outwards (g_a .. g_d: the gaps at lo - 2 .. lo + 1), not below `reach_lo`; `last` is the
-/// last sample in reach.
-#[inline]
-fn extend_start(
-    mut lo: usize,
-    reach_lo: usize,
-    last: usize,
-    gap: &mut impl FnMut(usize) -> f64,
-) -> usize {
-    let mut gc = gap(lo);
-    let mut gd = if lo < last { gap(lo + 1) } else { f64::NAN };
-    while lo > reach_lo {
-        let gb = gap(lo - 1);
-        let ga = if lo - 1 > reach_lo {
-            gap(lo - 2)
-        } else {
-            f64::NAN
-        };
-        if interval_clear(gb, gc, ga - 2.0 * gb + gc, gb - 2.0 * gc + gd) && gb >= gc {
-            break;
-        }
-        lo -= 1;
-        gd = gc;
-        gc = gb;
-    }
-    lo
-}
-
 /// Whether no strip of the interval between two samples with gaps `g0`, `g1` can touch: both
 /// above the most the gap can dip between them. The dip of a smooth gap below its lower node
 /// is at most g'' ds^2 / 8; the sampled second differences `d0`, `d1` at the two nodes are
@@ -281,16 +252,19 @@ fn interval_clear(g0: f64, g1: f64, d0: f64, d1: f64) -> bool {
 
 /// Whether each of `LANES` consecutive intervals is clear as the walk of
 /// [`WheelRailContact::strip_patches`] tests it (a non-finite node gap, or
-/// [`interval_clear`] with the sampled second differences), from the gaps of samples
-/// k - 1 .. k + `LANES` + 2. Called through `simd::dispatch`; written without branches (the
-/// short-circuits, `is_finite` and `f64::max` kept it scalar), each lane the same answer as
-/// `interval_clear`: where both second differences are finite their larger magnitude is
-/// `max`'s, and where both gaps are finite their smaller is `min`'s.
+/// [`interval_clear`] with the sampled second differences), and whether the window's start
+/// stops extending there (`extend_start`'s test: [`interval_clear`] alone, with the gap not
+/// falling outwards), from the gaps of samples k - 1 .. k + `LANES` + 2. Called through
+/// `simd::dispatch`; written without branches (the short-circuits, `is_finite` and
+/// `f64::max` kept it scalar), each lane the same answers as `interval_clear`: where both
+/// second differences are finite their larger magnitude is `max`'s, and the smaller gap is
+/// `min`'s (NaN taken as missing).
 #[inline(always)]
-fn clear_block(g: &[f64; GAP_PAD]) -> [bool; batch::LANES] {
+fn clear_block(g: &[f64; GAP_PAD]) -> ([bool; batch::LANES], [bool; batch::LANES]) {
     let finite = |x: f64| x.abs() < f64::INFINITY;
     let mut clear = [false; batch::LANES];
-    for (j, c) in clear.iter_mut().enumerate() {
+    let mut stop = [false; batch::LANES];
+    for j in 0..batch::LANES {
         let (gm, g0, g1, g2) = (g[j], g[j + 1], g[j + 2], g[j + 3]);
         let (d0, d1) = (gm - 2.0 * g0 + g1, g0 - 2.0 * g1 + g2);
         let (a0, a1) = (d0.abs(), d1.abs());
@@ -300,10 +274,12 @@ fn clear_block(g: &[f64; GAP_PAD]) -> [bool; batch::LANES] {
         } else {
             SKIP_GAP
         };
-        let lower = if g0 < g1 { g0 } else { g1 };
-        *c = !(finite(g0) & finite(g1)) | (lower > dip);
+        let lower = if (g0 < g1) | g1.is_nan() { g0 } else { g1 };
+        let clear_of_dip = lower > dip;
+        clear[j] = !(finite(g0) & finite(g1)) | clear_of_dip;
+        stop[j] = clear_of_dip & (g0 >= g1);
     }
-    clear
+    (clear, stop)
 }
 
 /// Node gaps evaluated at a time when the walk leaves the held ones.
@@ -338,38 +314,49 @@ struct GapCache {
     /// `GAP_PAD` values after the capacity, so that every block of flags reads whole arrays.
     g: [f64; GAP_CAPACITY + GAP_PAD],
     clear: [bool; GAP_CAPACITY + GAP_PAD],
+    stop: [bool; GAP_CAPACITY + GAP_PAD],
 }
 
 /// Room after the held gaps for the last block of flags: `LANES` intervals read `LANES` + 3 gaps.
 const GAP_PAD: usize = batch::LANES + 3;
 
 impl GapCache {
-    /// The gaps of samples `from .. to` (clipped to the wheel table and the capacity), and
-    /// the flags of the intervals among them that have all four gaps the walk's test reads
-    /// (k - 1 .. k + 2 held) with k + 2 <= `last` (beyond, the walk reads NaN for the gap
-    /// k + 2: those intervals are tested one at a time).
-    fn new(
+    /// An empty cache, to be filled where it lives ([`GapCache::fill`]: built and returned
+    /// by one function, its 1.8 kB came back through a `memcpy`).
+    #[inline(always)]
+    fn empty() -> GapCache {
+        GapCache {
+            origin: 0,
+            lo: 0,
+            hi: 0,
+            flag_lo: 0,
+            flag_hi: 0,
+            g: [0.0; GAP_CAPACITY + GAP_PAD],
+            clear: [false; GAP_CAPACITY + GAP_PAD],
+            stop: [false; GAP_CAPACITY + GAP_PAD],
+        }
+    }
+
+    /// Holds the gaps of samples `from .. to` (clipped to the wheel table and the capacity),
+    /// and the flags of the intervals among them that have all four gaps the walk's test
+    /// reads (k - 1 .. k + 2 held) with k + 2 <= `last` (beyond, the walk reads NaN for the
+    /// gap k + 2: those intervals are tested one at a time).
+    fn fill(
+        &mut self,
         c: &WheelRailContact,
         f: &Frame,
         rail_z: f64,
         from: usize,
         to: usize,
         last: usize,
-    ) -> GapCache {
+    ) {
         let origin = from.saturating_sub(GAP_BELOW);
         let to = to
             .min(origin + GAP_CAPACITY)
             .min(c.wheel.radius.len())
             .max(from);
-        let mut cache = GapCache {
-            origin,
-            lo: from,
-            hi: to,
-            flag_lo: 0,
-            flag_hi: 0,
-            g: [0.0; GAP_CAPACITY + GAP_PAD],
-            clear: [false; GAP_CAPACITY + GAP_PAD],
-        };
+        (self.origin, self.lo, self.hi, self.flag_lo, self.flag_hi) = (origin, from, to, 0, 0);
+        let cache = self;
         c.node_gaps_all(f, rail_z, from, &mut cache.g[from - origin..to - origin]);
         let (k_lo, k_hi) = (from + 1, to.saturating_sub(2).min(last.saturating_sub(1)));
         if k_lo < k_hi {
@@ -377,16 +364,16 @@ impl GapCache {
             while k < k_hi {
                 let at = k - origin;
                 let g = batch::block_of::<{ GAP_PAD }>(&cache.g, at - 1);
-                let flags = crate::simd::dispatch(
+                let (clear, stop) = crate::simd::dispatch(
                     #[inline(always)]
                     || clear_block(g),
                 );
-                cache.clear[at..at + batch::LANES].copy_from_slice(&flags);
+                cache.clear[at..at + batch::LANES].copy_from_slice(&clear);
+                cache.stop[at..at + batch::LANES].copy_from_slice(&stop);
                 k += batch::LANES;
             }
             (cache.flag_lo, cache.flag_hi) = (k_lo, k_hi);
         }
-        cache
     }
 
     /// Whether interval k (samples k, k + 1) is clear, if its flag is held.
@@ -394,6 +381,16 @@ impl GapCache {
     fn flag(&self, k: usize) -> Option<bool> {
         if k >= self.flag_lo && k < self.flag_hi {
             Some(self.clear[k - self.origin])
+        } else {
+            None
+        }
+    }
+
+    /// Whether the window's start stops extending at interval k, if its flag is held.
+    #[inline(always)]
+    fn stop_flag(&self, k: usize) -> Option<bool> {
+        if k >= self.flag_lo && k < self.flag_hi {
+            Some(self.stop[k - self.origin])
         } else {
             None
         }
@@ -562,9 +559,36 @@ impl WheelRailContact {
             return;
         };
         let from = lo.saturating_sub(GAP_EXTEND).max(reach_lo);
-        let mut cache = GapCache::new(self, &f, rail_z, from, hi + 2, last);
+        let mut cache = GapCache::empty();
+        cache.fill(self, &f, rail_z, from, hi + 2, last);
         if narrow {
-            lo = extend_start(lo, reach_lo, last, &mut |i| cache.get(self, &f, rail_z, i));
+            // `extend_start` over interval k = lo - 1: its held flag, else one at a time
+            // (the gaps at k - 1 .. k + 2, NaN below the reach and past it).
+            while lo > reach_lo {
+                let k = lo - 1;
+                let stop = match cache.stop_flag(k) {
+                    Some(stop) => stop,
+                    None => {
+                        let ga = if k > reach_lo {
+                            cache.get(self, &f, rail_z, k - 1)
+                        } else {
+                            f64::NAN
+                        };
+                        let gb = cache.get(self, &f, rail_z, k);
+                        let gc = cache.get(self, &f, rail_z, k + 1);
+                        let gd = if k + 2 <= last {
+                            cache.get(self, &f, rail_z, k + 2)
+                        } else {
+                            f64::NAN
+                        };
+                        interval_clear(gb, gc, ga - 2.0 * gb + gc, gb - 2.0 * gc + gd) && gb >= gc
+                    }
+                };
+                if stop {
+                    break;
+                }
+                lo -= 1;
+            }
         }
         let st = &self.strips;
         let mut runs = Runs {
@@ -805,6 +829,34 @@ mod tests {
     use crate::model::contact::{ContactGeometry, NormalModel};
     use crate::model::profile::{RailProfile, WheelProfile};
 
+    /// (The window's extension as it was, one gap at a time: the reference.) The window's start moved down while the interval below it may touch or its gap falls
+    /// outwards (g_a .. g_d: the gaps at lo - 2 .. lo + 1), not below `reach_lo`; `last` is the
+    /// last sample in reach.
+    fn extend_start(
+        mut lo: usize,
+        reach_lo: usize,
+        last: usize,
+        gap: &mut impl FnMut(usize) -> f64,
+    ) -> usize {
+        let mut gc = gap(lo);
+        let mut gd = if lo < last { gap(lo + 1) } else { f64::NAN };
+        while lo > reach_lo {
+            let gb = gap(lo - 1);
+            let ga = if lo - 1 > reach_lo {
+                gap(lo - 2)
+            } else {
+                f64::NAN
+            };
+            if interval_clear(gb, gc, ga - 2.0 * gb + gc, gb - 2.0 * gc + gd) && gb >= gc {
+                break;
+            }
+            lo -= 1;
+            gd = gc;
+            gc = gb;
+        }
+        lo
+    }
+
     /// The strip contact as it was before the batched evaluation (one node gap and one
     /// strip at a time, the rail table's own lookups): the reference the batched code must
     /// reproduce bit for bit.
@@ -912,7 +964,8 @@ mod tests {
     #[test]
     fn clear_block_is_the_walk_test_lane_by_lane() {
         // The vectorised flags against the walk's own test (`interval_clear` after the
-        // finiteness check) on gaps that exercise every branch: clear and touching
+        // finiteness check) and the start's extension test (`interval_clear` with the gap
+        // not falling outwards, no finiteness check) on gaps that exercise every branch: clear and touching
         // intervals, equal gaps, signed zeros, an infinite gap (a sample that cannot
         // touch), NaN (outside the reach) and second differences at the dip's edge.
         let values = [
@@ -933,7 +986,7 @@ mod tests {
         ];
         let n = values.len();
         let mut compared = 0;
-        let mut clear_seen = [false; 2];
+        let (mut clear_seen, mut stop_seen) = ([false; 2], [false; 2]);
         for seed in 0..4000usize {
             // Gaps drawn from the values by a fixed index pattern (every combination of
             // neighbours occurs over the seeds).
@@ -941,25 +994,29 @@ mod tests {
             for (i, x) in g.iter_mut().enumerate() {
                 *x = values[(seed / n.pow((i % 3) as u32) + 7 * i + seed * i) % n];
             }
-            let flags = crate::simd::dispatch(
+            let (flags, stops) = crate::simd::dispatch(
                 #[inline(always)]
                 || clear_block(&g),
             );
-            let base = crate::simd::baseline(
+            let (base, base_stops) = crate::simd::baseline(
                 #[inline(always)]
                 || clear_block(&g),
             );
             for j in 0..batch::LANES {
                 let (gm, g0, g1, g2) = (g[j], g[j + 1], g[j + 2], g[j + 3]);
-                let walk = !(g0.is_finite() && g1.is_finite())
-                    || interval_clear(g0, g1, gm - 2.0 * g0 + g1, g0 - 2.0 * g1 + g2);
-                assert_eq!(flags[j], walk, "{gm:e} {g0:e} {g1:e} {g2:e}");
-                assert_eq!(base[j], walk, "{gm:e} {g0:e} {g1:e} {g2:e}");
+                let (d0, d1) = (gm - 2.0 * g0 + g1, g0 - 2.0 * g1 + g2);
+                let walk = !(g0.is_finite() && g1.is_finite()) || interval_clear(g0, g1, d0, d1);
+                // `extend_start`'s test of this interval (its gb, gc are g0, g1).
+                let stop = interval_clear(g0, g1, d0, d1) && g0 >= g1;
+                let at = format!("{gm:e} {g0:e} {g1:e} {g2:e}");
+                assert_eq!((flags[j], stops[j]), (walk, stop), "{at}");
+                assert_eq!((base[j], base_stops[j]), (walk, stop), "{at}");
                 clear_seen[usize::from(walk)] = true;
+                stop_seen[usize::from(stop)] = true;
                 compared += 1;
             }
         }
-        assert!(compared > 30_000 && clear_seen == [true, true]);
+        assert!(compared > 30_000 && clear_seen == [true; 2] && stop_seen == [true; 2]);
     }
 
     #[test]
