@@ -417,6 +417,23 @@ fn hertz_stiffness(table: &HertzTable, a_curv: f64, b_curv: f64, e_star: f64) ->
 /// (rolling direction) and `b_curv` (lateral), 1/m, effective modulus `e_star` Pa, at
 /// penetration `delta` m.
 fn hertz_with(table: &HertzTable, a_curv: f64, b_curv: f64, e_star: f64, delta: f64) -> Hertz {
+    hertz_shape(table, a_curv, b_curv, e_star).at(e_star, delta)
+}
+
+/// What [`hertz_with`] computes from the curvatures before the penetration enters: the
+/// smaller (clamped) relative curvature, which axis it lies across, the semi-axis factors
+/// and K_h (the same bits as [`hertz_stiffness`]).
+#[derive(Debug, Clone, Copy)]
+struct HertzShape {
+    small: f64,
+    major_along_a: bool,
+    alpha: f64,
+    beta: f64,
+    stiffness: f64,
+}
+
+#[inline]
+fn hertz_shape(table: &HertzTable, a_curv: f64, b_curv: f64, e_star: f64) -> HertzShape {
     let a_c = a_curv.max(MIN_CURVATURE);
     let b_c = b_curv.max(MIN_CURVATURE);
     let (small, rho) = if a_c <= b_c {
@@ -425,21 +442,34 @@ fn hertz_with(table: &HertzTable, a_curv: f64, b_curv: f64, e_star: f64, delta: 
         (b_c, a_c / b_c)
     };
     let (alpha, beta, kappa) = table.at(rho);
-    let stiffness = e_star / 3.0 / (small.sqrt() * kappa * kappa.sqrt());
-    let d = delta.max(0.0);
-    let load = stiffness * d * d.sqrt();
-    let scale = (3.0 * load / (e_star * small)).cbrt();
-    let (major, minor) = (scale * alpha, scale * beta);
-    // The major axis lies along the direction of the smaller curvature.
-    let (semi_axis_a, semi_axis_b) = if a_c <= b_c {
-        (major, minor)
-    } else {
-        (minor, major)
-    };
-    Hertz {
-        stiffness,
-        semi_axis_a,
-        semi_axis_b,
+    HertzShape {
+        small,
+        major_along_a: a_c <= b_c,
+        alpha,
+        beta,
+        stiffness: e_star / 3.0 / (small.sqrt() * kappa * kappa.sqrt()),
+    }
+}
+
+impl HertzShape {
+    /// The Hertz solution at penetration `delta`, m.
+    #[inline]
+    fn at(&self, e_star: f64, delta: f64) -> Hertz {
+        let d = delta.max(0.0);
+        let load = self.stiffness * d * d.sqrt();
+        let scale = (3.0 * load / (e_star * self.small)).cbrt();
+        let (major, minor) = (scale * self.alpha, scale * self.beta);
+        // The major axis lies along the direction of the smaller curvature.
+        let (semi_axis_a, semi_axis_b) = if self.major_along_a {
+            (major, minor)
+        } else {
+            (minor, major)
+        };
+        Hertz {
+            stiffness: self.stiffness,
+            semi_axis_a,
+            semi_axis_b,
+        }
     }
 }
 

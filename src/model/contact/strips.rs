@@ -37,8 +37,8 @@
 //! contact, 1-1.6x the deepest-point Hertz search (docs/contact.md).
 
 use super::{
-    batch, hertz_stiffness, hertz_with, ContactPatch, Frame, HertzTable, Patches, WheelRailContact,
-    WheelTable, MAX_PATCHES, MIN_CURVATURE,
+    batch, hertz_shape, hertz_stiffness, ContactPatch, Frame, HertzTable, Patches,
+    WheelRailContact, WheelTable, MAX_PATCHES, MIN_CURVATURE,
 };
 use crate::model::contact::WheelsetPose;
 use crate::model::profile::Side;
@@ -745,15 +745,12 @@ impl WheelRailContact {
             batch::block(&t.s, from),
         );
         let (u, z, du, dz, x) = (&e.u, &e.z, &e.du, &e.dz, &e.x);
-        let (mut g, mut b_curv) = ([0.0f64; L], [0.0f64; L]);
+        let (mut g, mut b_curv, mut coef) = ([0.0f64; L], [0.0f64; L], [0.0f64; L]);
         for j in 0..m {
             let (height, rail_curvature) = self.lanes.height_curvature(u[j]);
             g[j] = z[j] - height - rail_z;
             b_curv[j] = 0.5 * (kw[j] - rail_curvature);
-        }
-        // Loaded only where the gap is negative and the envelope faces the rail (du > 0).
-        let mut coef = [0.0f64; L];
-        for j in 0..m {
+            // Loaded only where the gap is negative and the envelope faces the rail (du > 0).
             if g[j] < 0.0 && du[j] > 0.0 {
                 coef[j] = t.coefficient(
                     &self.hertz,
@@ -802,9 +799,11 @@ impl WheelRailContact {
         // Normal (-sin gamma, cos gamma) in side coordinates along the force.
         let gamma = (-run.fu).atan2(run.fz);
         let (a_curv, b_curv) = (run.a_curv * wt, run.b_curv * wt);
-        let k_h = hertz_stiffness(&self.hertz, a_curv, b_curv, self.e_star);
+        // K_h and the ellipse from one table lookup (`hertz_with`'s, the same bits).
+        let shape = hertz_shape(&self.hertz, a_curv, b_curv, self.e_star);
+        let k_h = shape.stiffness;
         let penetration = (normal_force / k_h).powf(2.0 / 3.0);
-        let hertz = hertz_with(&self.hertz, a_curv, b_curv, self.e_star, penetration);
+        let hertz = shape.at(self.e_star, penetration);
         let (normal, longitudinal, lateral) = f.contact_frame(gamma);
         Some(ContactPatch {
             penetration,
