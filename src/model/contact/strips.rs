@@ -291,9 +291,10 @@ const GAP_REFILL: usize = 8;
 const GAP_EXTEND: usize = 5;
 /// Node gaps the cache can hold, and the room below the first fill for a deeper extension.
 /// A window that holds both a tread and a flange minimum spans about 90 samples (the range
-/// table's union): with 96 the cache moved on past its end and the walk lost its flags
-/// there.
-const GAP_CAPACITY: usize = 192;
+/// table's union): with 96 and 16 below, the cache moved on past its end and the walk lost
+/// its flags there. 128 holds them (192 held them too, with 0.5 k more instructions per
+/// bench step to clear the larger arrays).
+const GAP_CAPACITY: usize = 128;
 const GAP_BELOW: usize = 8;
 
 /// The node gaps of one strip contact call, evaluated in blocks
