@@ -1056,9 +1056,11 @@ impl WheelRailContact {
         let margin = 3e-3 + 0.6 * 5.7 * (f.tps * f.sps).abs();
         let s_from = (self.rail.u_lo - u_tape) / scale - margin;
         let s_to = (self.rail.u_hi - u_tape) / scale + margin;
-        let n = w.radius.len();
-        let i0 = ((s_from - w.s0) / w.ds).floor().clamp(0.0, n as f64) as usize;
-        let i1 = ((s_to - w.s0) / w.ds).ceil().clamp(0.0, n as f64) as usize;
+        // Whole numbers in [0, n] (or NaN: 0): the same through i32 as through usize, whose
+        // conversions take several instructions each on x86_64 (the table has < 2^31 samples).
+        let n = w.radius.len() as i32 as f64;
+        let i0 = ((s_from - w.s0) / w.ds).floor().clamp(0.0, n) as i32 as usize;
+        let i1 = ((s_to - w.s0) / w.ds).ceil().clamp(0.0, n) as i32 as usize;
         (i0, i1)
     }
 
@@ -1069,7 +1071,9 @@ impl WheelRailContact {
         match self.range.window(f) {
             Some((lo, hi)) => {
                 let w = &self.wheel;
-                let m = ((RANGE_MARGIN + 0.6 * 5.7 * (f.tps * f.sps).abs()) / w.ds).ceil() as usize;
+                // A few samples: the same through i32 (see `reach`).
+                let m = ((RANGE_MARGIN + 0.6 * 5.7 * (f.tps * f.sps).abs()) / w.ds).ceil() as i32;
+                let m = m.max(0) as usize;
                 (i0.max(lo.saturating_sub(m)), i1.min(hi + m + 1))
             }
             None => (i0, i1),
@@ -1828,10 +1832,15 @@ impl RangeTable {
         }
         let x = (f.yw - self.yw0) / self.dyw;
         let y = (f.sf / f.cf - self.roll0) / self.droll;
-        if !(x >= 0.0 && y >= 0.0 && x < (self.n_yw - 1) as f64 && y < (self.n_roll - 1) as f64) {
+        let (x_end, y_end) = (
+            (self.n_yw - 1) as i32 as f64,
+            (self.n_roll - 1) as i32 as f64,
+        );
+        if !(x >= 0.0 && y >= 0.0 && x < x_end && y < y_end) {
             return None;
         }
-        let (k, j) = (x as usize, y as usize);
+        // In [0, 2^31): the same floor through i32 as through usize (see `reach`).
+        let (k, j) = (x as i32 as usize, y as i32 as usize);
         let (mut lo, mut hi) = (u16::MAX, 0u16);
         for idx in [
             j * self.n_yw + k,
