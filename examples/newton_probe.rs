@@ -75,4 +75,8 @@ fn main() {
         o.max_qp, o.max_unloading, o.max_sum_qp, peak, o.max_body_az, o.max_body_ay, ver.join(","),
         st.residual_evaluations as f64 / st.steps as f64, cpu / st.steps as f64 * 1e6
     );
+    println!(
+        "factorisations {} (switching {}), matrix evaluations {}, steps {}",
+        st.factorisations, st.switching_updates, st.matrix_evaluations, st.steps
+    );
 }

@@ -684,9 +684,9 @@ Variable::parameter(
     rows.push(Variable::parameter(
         "newton_mode",
         Type::Integer,
-        "Newton iteration of each internal step (docs/performance.md): 1 = quadratic predictor, the same tolerances, 2 = the reference iteration (linear predictor, as before issue 14), 3 = also accept after one correction when the predicted residual is within tolerance (max Q/P moved by up to 1.2 % at a wheel lift), 4 = bounded prediction: accept after any correction when the residual predicted with a contraction rate of at least 0.1 is within 1 N and no wheel's set of loaded contact patches changed (maxima within 0.3 % of the reference, verdicts identical), 5 = as 4 with the predicted residual within 1e-4 of the smallest wheel load (3.3 N at the static load, never below 1 N; the default: maxima within 0.4 %, verdicts identical)",
+        "Newton iteration of each internal step (docs/performance.md): 1 = quadratic predictor, the same tolerances, 2 = the reference iteration (linear predictor, as before issue 14), 3 = also accept after one correction when the predicted residual is within tolerance (max Q/P moved by up to 1.2 % at a wheel lift), 4 = bounded prediction: accept after any correction when the residual predicted with a contraction rate of at least 0.1 is within 1 N and no wheel's set of loaded contact patches changed (maxima within 0.3 % of the reference, verdicts identical), 5 = as 4 with the predicted residual within 1e-4 of the smallest wheel load (3.3 N at the static load, never below 1 N; the default: maxima within 0.4 %, verdicts identical), 6 = as 5 with the iteration matrix carrying the suspension's friction and damper slopes of the step before (friction in or out of its velocity band, dampers past their knee)",
         Some(f64::from(simulation::NEWTON_FAST)),
-        Some(f64::from(simulation::NEWTON_BOUNDED_LOAD)),
+        Some(f64::from(simulation::NEWTON_SWITCHING)),
         P::Integer(|p| p.newton_mode, |p, v| p.newton_mode = v),
     ));
     for row in rows.iter_mut().filter(|r| r.is_output()) {

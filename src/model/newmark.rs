@@ -94,6 +94,9 @@
 use nalgebra::{SMatrix, SVector};
 use std::fmt;
 
+mod low_rank;
+use low_rank::LowRankUpdate;
+
 /// Column vector of N generalised coordinates (m or rad), velocities or accelerations.
 pub type Vector<const N: usize> = SVector<f64, N>;
 /// N x N matrix (mass, damping, stiffness, iteration matrix).
@@ -143,6 +146,79 @@ pub trait SecondOrderSystem<const N: usize> {
     /// only carried over while this stays the same. Default 0: one smooth branch.
     fn force_law_branch(&self) -> u64 {
         0
+    }
+
+    /// The damping elements whose slope switches faster than the iteration matrices are
+    /// refreshed (`NewmarkSettings::switching_damping`), at (t, q, v, a), called right after
+    /// [`Self::iteration_matrices`] at the same point: each element's rate as a row of dr/dv's
+    /// factor (`rows[e] . v`) and its force law's slope there (`slopes[e]`, which the matrices'
+    /// damping contains as `slopes[e] rows[e] rows[e]^T`). Must leave the system's scratch
+    /// describing (t, q, v, a). Default: none (`count` 0).
+    fn switching_damping(
+        &mut self,
+        _t: f64,
+        _q: &Vector<N>,
+        _v: &Vector<N>,
+        _a: &Vector<N>,
+        out: &mut SwitchingDamping<N>,
+    ) {
+        out.count = 0;
+    }
+
+    /// The laws of the elements of [`Self::switching_damping`] (same order) at the last
+    /// residual evaluation. Default: nothing written.
+    fn switching_laws(&self, _laws: &mut [SwitchingLaw; MAX_SWITCHING]) {}
+}
+
+/// A switching damping element's law at one evaluation: its slope, the rate it was evaluated
+/// at, and the interval of rates on which it keeps that slope (its smooth branch).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SwitchingLaw {
+    /// dF/dv, N s/m or N m s/rad.
+    pub slope: f64,
+    /// The element's rate, m/s or rad/s.
+    pub rate: f64,
+    /// The branch [low, high] of rates on which the slope holds (infinite ends: no edge).
+    pub low: f64,
+    pub high: f64,
+}
+
+impl Default for SwitchingLaw {
+    fn default() -> Self {
+        SwitchingLaw {
+            slope: 0.0,
+            rate: 0.0,
+            low: f64::NEG_INFINITY,
+            high: f64::INFINITY,
+        }
+    }
+}
+
+/// Most damping elements [`SecondOrderSystem::switching_damping`] may declare.
+pub const MAX_SWITCHING: usize = 48;
+
+/// Damping elements whose slope switches within a few steps: an approximate Coulomb friction
+/// element entering or leaving its velocity band (paper Fig. 5b: slope F_b / band inside, 0
+/// outside), a damper passing its knee (Fig. 4b). Element e's rate is `rows[e] . v` (m/s or
+/// rad/s) and the damping matrix of the evaluation carries its slope `slopes[e]` as
+/// `slopes[e] rows[e] rows[e]^T`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SwitchingDamping<const N: usize> {
+    /// Elements declared (at most [`MAX_SWITCHING`]).
+    pub count: usize,
+    /// d rate / d v of each element, at the evaluation.
+    pub rows: [Vector<N>; MAX_SWITCHING],
+    /// Each element's slope at the evaluation, N s/m or N m s/rad.
+    pub slopes: [f64; MAX_SWITCHING],
+}
+
+impl<const N: usize> Default for SwitchingDamping<N> {
+    fn default() -> Self {
+        SwitchingDamping {
+            count: 0,
+            rows: [Vector::<N>::zeros(); MAX_SWITCHING],
+            slopes: [0.0; MAX_SWITCHING],
+        }
     }
 }
 
@@ -239,6 +315,18 @@ pub struct NewmarkSettings {
     pub convergence: ConvergenceTest,
     /// How the first iterate is extrapolated. Default [`Predictor::Linear`].
     pub predictor: Predictor,
+    /// The smallest contraction rate the bounded test assumes ([`ConvergenceTest::Bounded`]).
+    /// Default `CONTRACTION_BOUND` (0.1).
+    pub contraction_bound: f64,
+    /// Half-life, s, of the memory of the largest contraction rate measured by recent steps,
+    /// which the bounded test takes as a lower bound besides `contraction_bound` (0: no
+    /// memory). Default 0.
+    pub recent_rate_half_life: f64,
+    /// Modified Newton carries the system's switching damping elements
+    /// ([`SecondOrderSystem::switching_damping`]) at their slopes of the last evaluation
+    /// before each step: when one has switched since the factors were made, S is
+    /// re-assembled with the slopes of now and re-factorised (module docs). Default false.
+    pub switching_damping: bool,
 }
 
 impl Default for NewmarkSettings {
@@ -254,6 +342,9 @@ impl Default for NewmarkSettings {
             max_halvings: 3,
             convergence: ConvergenceTest::Residual,
             predictor: Predictor::Linear,
+            contraction_bound: CONTRACTION_BOUND,
+            recent_rate_half_life: 0.0,
+            switching_damping: false,
         }
     }
 }
@@ -285,6 +376,12 @@ impl NewmarkSettings {
         }
         if self.refresh_after == 0 {
             return bad("refresh_after", 0.0);
+        }
+        if !(self.contraction_bound > 0.0 && self.contraction_bound <= 1.0) {
+            return bad("contraction_bound", self.contraction_bound);
+        }
+        if !(self.recent_rate_half_life.is_finite() && self.recent_rate_half_life >= 0.0) {
+            return bad("recent_rate_half_life", self.recent_rate_half_life);
         }
         Ok(())
     }
@@ -408,6 +505,10 @@ pub struct NewmarkStatistics {
     pub max_step_iterations: usize,
     /// Steps retried as two half steps after a failure.
     pub halvings: u64,
+    /// Steps that updated the iteration matrix because a switching damping element had
+    /// switched (`NewmarkSettings::switching_damping`; a low-rank update of the factors, or new
+    /// factors when too many had, counted in `factorisations` too).
+    pub switching_updates: u64,
 }
 
 /// LU factors with partial pivoting, P A = L U, L unit lower, stored in place (LAPACK getf2
@@ -643,6 +744,17 @@ pub struct Newmark<const N: usize> {
     stats: NewmarkStatistics,
     /// The last iterate of the last step that did not converge, for diagnosis.
     failed: FailedIterate<N>,
+    /// The switching damping elements of the matrices' evaluation (heap, once).
+    switching: Box<SwitchingDamping<N>>,
+    /// The slopes of the switching elements that the LU factors carry, N s/m or N m s/rad.
+    base: [f64; MAX_SWITCHING],
+    /// The slopes the iteration matrix carries: `base`, updated by `low_rank`.
+    carried: [f64; MAX_SWITCHING],
+    /// The largest contraction rate measured by recent steps, decaying
+    /// (`NewmarkSettings::recent_rate_half_life`).
+    recent_rate: f64,
+    /// The low-rank update of the factors from `base` to `carried` (heap, once).
+    low_rank: Box<LowRankUpdate<N>>,
 }
 
 /// The last iterate (t, q, v, a) of a step that did not converge and the correction -da that
@@ -703,6 +815,11 @@ impl<const N: usize> Newmark<N> {
                 a: Vector::<N>::zeros(),
                 da: Vector::<N>::zeros(),
             },
+            switching: Box::default(),
+            base: [0.0; MAX_SWITCHING],
+            recent_rate: 0.0,
+            carried: [0.0; MAX_SWITCHING],
+            low_rank: Box::default(),
         };
         stepper.set_state(system, t0, q0, v0)?;
         Ok(stepper)
@@ -801,6 +918,11 @@ impl<const N: usize> Newmark<N> {
         self.factor_step = f64::NAN;
         self.refresh_next = false;
         self.contraction = 1.0;
+        self.recent_rate = 0.0;
+        if self.settings.switching_damping {
+            self.evaluate_switching(system, t, q, v, &a);
+            self.low_rank.reset();
+        }
         system.step_accepted(t);
         Ok(())
     }
@@ -841,8 +963,9 @@ impl<const N: usize> Newmark<N> {
     pub const fn state_len() -> usize {
         // header (magic, N), flags, then f64 words: time, previous_step, factor_step,
         // contraction, previous_step2, q v a previous_a previous_a2 (5N), M C K LU (4N^2),
-        // pivots (N, as u64), statistics (7 words)
-        8 * (2 + 1 + 5 + 5 * N + 4 * N * N + N + 7)
+        // pivots (N, as u64), statistics (8 words), the switching elements (count, rows,
+        // slopes), the slopes of the factors and those carried, the recent rate
+        8 * (2 + 1 + 5 + 5 * N + 4 * N * N + N + 8 + 1 + MAX_SWITCHING * N + 3 * MAX_SWITCHING + 1)
     }
 
     /// Appends the whole dynamic state (everything but the settings) to `out` as little-endian
@@ -890,9 +1013,20 @@ impl<const N: usize> Newmark<N> {
             st.factorisations,
             st.max_step_iterations as u64,
             st.halvings,
+            st.switching_updates,
         ] {
             word(x);
         }
+        let sw = &*self.switching;
+        word(sw.count as u64);
+        for row in &sw.rows {
+            row.iter().for_each(|x| word(x.to_bits()));
+        }
+        sw.slopes.iter().for_each(|x| word(x.to_bits()));
+        for slopes in [&self.base, &self.carried] {
+            slopes.iter().for_each(|x| word(x.to_bits()));
+        }
+        word(self.recent_rate.to_bits());
     }
 
     /// Restores a state written by [`Self::write_state`] (settings stay this stepper's). On a
@@ -914,6 +1048,9 @@ impl<const N: usize> Newmark<N> {
         }
         let pivots_at = 8 + 5 * N + 4 * N * N;
         if (0..N).any(|k| le_word(data, pivots_at + k) >= N as u64) {
+            return Err(misfit);
+        }
+        if le_word(data, pivots_at + N + 8) > MAX_SWITCHING as u64 {
             return Err(misfit);
         }
         let mut at = 2;
@@ -965,7 +1102,43 @@ impl<const N: usize> Newmark<N> {
             factorisations: next(),
             max_step_iterations: next() as usize,
             halvings: next(),
+            switching_updates: next(),
         };
+        let sw = &mut *self.switching;
+        sw.count = next() as usize;
+        for row in &mut sw.rows {
+            row.iter_mut().for_each(|x| *x = f64::from_bits(next()));
+        }
+        sw.slopes
+            .iter_mut()
+            .for_each(|x| *x = f64::from_bits(next()));
+        for slopes in [&mut self.base, &mut self.carried] {
+            slopes.iter_mut().for_each(|x| *x = f64::from_bits(next()));
+        }
+        let recent = f64::from_bits(next());
+        // A memory outside [0, 1] (a foreign blob) is taken as none.
+        self.recent_rate = if (0.0..=1.0).contains(&recent) {
+            recent
+        } else {
+            0.0
+        };
+        // The update is derived data: rebuilt from the factors, rows and slopes as the steps
+        // built it (the same operations, the same bits).
+        self.low_rank.reset();
+        if self.settings.switching_damping
+            && self.factor_step.is_finite()
+            && !self.low_rank.prepare(
+                &self.factors,
+                &self.switching,
+                &self.base,
+                &self.carried,
+                GAMMA * self.factor_step,
+            )
+        {
+            // Cannot happen for a state this stepper wrote (it folded such slopes into its
+            // factors); a foreign blob only costs new factors at the next step.
+            self.factor_step = f64::NAN;
+        }
         Ok(())
     }
 
@@ -1071,8 +1244,12 @@ impl<const N: usize> Newmark<N> {
             self.evaluate_matrices(system, t_next, &q, &v, &a);
             fresh = true;
         }
+        // A switching damping element on another side of its knee than the factors carry:
+        // re-assemble S with the slopes of the last evaluation (module docs).
         // Round-off in t_next - t0 must not force a new factorisation: S changes by O(1e-9).
         if fresh || self.factor_step.is_nan() || (self.factor_step - h).abs() > 1e-9 * h {
+            // New factors carry the slopes of now.
+            self.base = self.carried;
             self.assemble_and_factor(h, t_next, t0)?;
         }
 
@@ -1101,6 +1278,9 @@ impl<const N: usize> Newmark<N> {
         } else {
             settings.residual_tolerance
         };
+        // The switching elements' laws at the last residual (`switching_damping`).
+        let switching = settings.switching_damping && !full && self.switching.count > 0;
+        let mut laws = [SwitchingLaw::default(); MAX_SWITCHING];
         loop {
             system.residual(t_next, &q, &v, &a, &mut r);
             self.stats.residual_evaluations += 1;
@@ -1125,7 +1305,7 @@ impl<const N: usize> Newmark<N> {
                 self.refresh_next = true;
                 self.contraction = 1.0;
                 let mut da = r;
-                self.factors.solve_in_place(&mut da);
+                self.solve_in_place(&mut da);
                 self.failed = FailedIterate {
                     time: t_next,
                     step: h,
@@ -1149,8 +1329,17 @@ impl<const N: usize> Newmark<N> {
                 self.assemble_and_factor(h, t_next, t0)?;
                 fresh = true;
             }
+            // A switching damping element on another side of its knee at this iterate than
+            // the matrix carries: the matrix takes its slope of now (module docs).
+            if switching {
+                system.switching_laws(&mut laws);
+                if self.take_switches(&laws) {
+                    self.stats.switching_updates += 1;
+                    self.update_switching(h, t_next, t0)?;
+                }
+            }
             // Correction da = -S^-1 r (r is overwritten by S^-1 r).
-            self.factors.solve_in_place(&mut r);
+            self.solve_in_place(&mut r);
             iterations += 1;
             self.stats.iterations += 1;
             a -= r;
@@ -1189,8 +1378,12 @@ impl<const N: usize> Newmark<N> {
             }
             // The same after any correction, with a contraction rate no smaller than the
             // largest the iteration shows on its branch (module docs, `CONTRACTION_BOUND`).
-            if same_branch {
-                let rate = self.contraction.max(CONTRACTION_BOUND).max(measured);
+            if same_branch && (!switching || self.laws_hold(&laws, &r, hg)) {
+                let rate = self
+                    .contraction
+                    .max(settings.contraction_bound)
+                    .max(self.recent_rate)
+                    .max(measured);
                 if rate * residual_norm <= predicted_tolerance
                     && rate * increment <= settings.displacement_tolerance
                 {
@@ -1228,6 +1421,13 @@ impl<const N: usize> Newmark<N> {
         self.previous_a = self.a;
         self.previous_step = h;
         self.a = a;
+        if settings.recent_rate_half_life > 0.0 {
+            // The memory of recent rates decays by half in `recent_rate_half_life`.
+            self.recent_rate *= (-h / settings.recent_rate_half_life).exp2();
+            if !measured.is_nan() {
+                self.recent_rate = self.recent_rate.max(measured.min(1.0));
+            }
+        }
         self.contraction = if measured.is_nan() {
             // Not verified in this step: the estimate ages towards 1.
             self.contraction.powf(PREDICTION_AGEING)
@@ -1255,6 +1455,80 @@ impl<const N: usize> Newmark<N> {
         self.matrices_valid = true;
         self.refresh_next = false;
         self.stats.matrix_evaluations += 1;
+        if self.settings.switching_damping {
+            self.evaluate_switching(system, t, q, v, a);
+        }
+    }
+
+    /// The switching elements at the matrices' evaluation point; the factors to come carry
+    /// their slopes there (which the matrices already contain).
+    fn evaluate_switching<S: SecondOrderSystem<N> + ?Sized>(
+        &mut self,
+        system: &mut S,
+        t: f64,
+        q: &Vector<N>,
+        v: &Vector<N>,
+        a: &Vector<N>,
+    ) {
+        system.switching_damping(t, q, v, a, &mut self.switching);
+        self.switching.count = self.switching.count.min(MAX_SWITCHING);
+        self.base = self.switching.slopes;
+        self.carried = self.base;
+    }
+
+    /// Takes the slope of each element whose law's slope has switched against the one the
+    /// matrix carries (by more than `SWITCHING_CHANGE` of the larger and `SWITCHING_FLOOR`);
+    /// true when any has.
+    fn take_switches(&mut self, laws: &[SwitchingLaw; MAX_SWITCHING]) -> bool {
+        let mut any = false;
+        let count = self.switching.count;
+        for (carried, law) in self.carried[..count].iter_mut().zip(&laws[..count]) {
+            let (s, c) = (law.slope, *carried);
+            let change = (s - c).abs();
+            if change > SWITCHING_FLOOR && change > SWITCHING_CHANGE * s.abs().max(c.abs()) {
+                *carried = s;
+                any = true;
+            }
+        }
+        any
+    }
+
+    /// Sets up the low-rank update from `base` to `carried` for the factors of step `h`; when
+    /// it cannot carry them, the slopes go into new factors.
+    fn update_switching(&mut self, h: f64, t_next: f64, t0: f64) -> Result<(), NewmarkError> {
+        let c1 = GAMMA * h;
+        if !self.low_rank.prepare(
+            &self.factors,
+            &self.switching,
+            &self.base,
+            &self.carried,
+            c1,
+        ) {
+            self.base = self.carried;
+            self.assemble_and_factor(h, t_next, t0)?;
+        }
+        Ok(())
+    }
+
+    /// Whether every switching element stays on the branch of its law at the iterate after
+    /// the correction `da` (its rate moves by gamma h u_e . da from the one its law saw).
+    fn laws_hold(&self, laws: &[SwitchingLaw; MAX_SWITCHING], da: &Vector<N>, hg: f64) -> bool {
+        (0..self.switching.count).all(|e| {
+            let law = &laws[e];
+            if law.low == f64::NEG_INFINITY && law.high == f64::INFINITY {
+                return true;
+            }
+            let rate = law.rate - hg * self.switching.rows[e].dot(da);
+            rate >= law.low && rate <= law.high
+        })
+    }
+
+    /// b <- S^-1 b with the kept factors and the switching elements' update.
+    fn solve_in_place(&self, b: &mut Vector<N>) {
+        self.factors.solve_in_place(b);
+        if self.low_rank.len() > 0 {
+            self.low_rank.apply(&self.switching, b);
+        }
     }
 
     /// S = M + gamma h C + beta h^2 K, factorised.
@@ -1273,6 +1547,33 @@ impl<const N: usize> Newmark<N> {
             *s = m + d * c1;
             *s += k * c2;
         }
+        if self.settings.switching_damping {
+            // The switched elements: gamma h (slope now - slope evaluated) J_e^T J_e, over
+            // the few DOFs each element's row touches.
+            let sw = &*self.switching;
+            for e in 0..sw.count {
+                let change = self.base[e] - sw.slopes[e];
+                if change == 0.0 {
+                    continue;
+                }
+                let row = &sw.rows[e];
+                let mut touched = [0usize; N];
+                let mut n = 0;
+                for (j, &x) in row.iter().enumerate() {
+                    if x != 0.0 {
+                        touched[n] = j;
+                        n += 1;
+                    }
+                }
+                let w = c1 * change;
+                for &i in &touched[..n] {
+                    let wi = w * row[i];
+                    for &j in &touched[..n] {
+                        s[(i, j)] += wi * row[j];
+                    }
+                }
+            }
+        }
         self.factor_step = f64::NAN;
         self.factors
             .factor(&self.scratch.effective)
@@ -1283,6 +1584,7 @@ impl<const N: usize> Newmark<N> {
             })?;
         self.factor_step = h;
         self.stats.factorisations += 1;
+        self.low_rank.reset();
         Ok(())
     }
 }
@@ -1316,6 +1618,15 @@ const PREDICTION_AGEING: f64 = 0.8;
 /// which is why the predicted test's estimate alone was not enough.
 const CONTRACTION_BOUND: f64 = 0.1;
 
+/// A switching element's slope has switched when it has changed by more than this fraction of
+/// the larger of its two values (a friction element's 0 <-> F_b / band, a damper's knee:
+/// 4000 -> 1000 N s/m on the primary vertical)...
+const SWITCHING_CHANGE: f64 = 0.25;
+
+/// ... and by more than this, N s/m or N m s/rad: gamma h x 100 = 5e-3 kg at h = 1e-4 s, nothing
+/// against the 500-20000 kg of the wagon's bodies.
+const SWITCHING_FLOOR: f64 = 100.0;
+
 /// Smallest contraction estimate kept (a linear system's exact Newton has rate 0, which would
 /// never age).
 const CONTRACTION_FLOOR: f64 = 1e-6;
@@ -1323,8 +1634,9 @@ const CONTRACTION_FLOOR: f64 = 1e-6;
 /// A residual that keeps at least this fraction of the previous one is not falling.
 const STAGNATION_RATIO: f64 = 0.9;
 
-/// "NEWMARK2" in ASCII: marks a serialised state (2: with the contraction estimate).
-const STATE_MAGIC: u64 = u64::from_le_bytes(*b"NEWMARK2");
+/// "NEWMARK3" in ASCII: marks a serialised state (2: with the contraction estimate, 3: with
+/// the switching damping elements).
+const STATE_MAGIC: u64 = u64::from_le_bytes(*b"NEWMARK3");
 
 /// The i-th little-endian 8-byte word of `data` (caller checks the length).
 fn le_word(data: &[u8], i: usize) -> u64 {
@@ -2374,5 +2686,229 @@ mod tests {
             }
         );
         assert!(err.to_string().contains("step"));
+    }
+
+    /// Two masses joined by a spring and an approximate Coulomb friction element (paper
+    /// Fig. 5b: slope F_b / band in its band, 0 beyond), the first driven harmonically, so the
+    /// element sticks and slips twice a period: a switching damping element with the row
+    /// u = (-1, 1) (its rate is v2 - v1).
+    struct FrictionPair {
+        m: [f64; 2],
+        k: f64,
+        breakout: f64,
+        band: f64,
+        drive: f64,
+        law: SwitchingLaw,
+    }
+    impl FrictionPair {
+        fn new() -> Self {
+            FrictionPair {
+                m: [100.0, 150.0],
+                k: 1.0e5,
+                breakout: 300.0,
+                band: 0.005,
+                drive: 2000.0,
+                law: SwitchingLaw::default(),
+            }
+        }
+        /// Force and slope of the friction element at rate `w` (the suspension law's form).
+        fn friction(&self, w: f64) -> (f64, f64) {
+            if w.abs() <= self.band {
+                (self.breakout * w / self.band, self.breakout / self.band)
+            } else {
+                (self.breakout.copysign(w), 0.0)
+            }
+        }
+        fn interval(&self, w: f64) -> (f64, f64) {
+            if w.abs() <= self.band {
+                (-self.band, self.band)
+            } else if w > 0.0 {
+                (self.band, f64::INFINITY)
+            } else {
+                (f64::NEG_INFINITY, -self.band)
+            }
+        }
+    }
+    impl SecondOrderSystem<2> for FrictionPair {
+        fn residual(
+            &mut self,
+            t: f64,
+            q: &Vector<2>,
+            v: &Vector<2>,
+            a: &Vector<2>,
+            r: &mut Vector<2>,
+        ) {
+            let w = v[1] - v[0];
+            let (f, slope) = self.friction(w);
+            let (low, high) = self.interval(w);
+            self.law = SwitchingLaw {
+                slope,
+                rate: w,
+                low,
+                high,
+            };
+            let spring = self.k * (q[0] - q[1]);
+            let drive = self.drive * (2.0 * PI * 2.0 * t).sin();
+            r[0] = self.m[0] * a[0] + spring - f - drive;
+            r[1] = self.m[1] * a[1] - spring + f;
+        }
+        fn iteration_matrices(
+            &mut self,
+            _t: f64,
+            _q: &Vector<2>,
+            v: &Vector<2>,
+            _a: &Vector<2>,
+            out: &mut IterationMatrices<2>,
+        ) {
+            let slope = self.friction(v[1] - v[0]).1;
+            out.mass = Matrix::<2>::new(self.m[0], 0.0, 0.0, self.m[1]);
+            out.damping = Matrix::<2>::new(slope, -slope, -slope, slope);
+            out.stiffness = Matrix::<2>::new(self.k, -self.k, -self.k, self.k);
+        }
+        fn switching_damping(
+            &mut self,
+            t: f64,
+            q: &Vector<2>,
+            v: &Vector<2>,
+            a: &Vector<2>,
+            out: &mut SwitchingDamping<2>,
+        ) {
+            let mut r = Vector::<2>::zeros();
+            self.residual(t, q, v, a, &mut r);
+            out.count = 1;
+            out.rows[0] = Vector::<2>::new(-1.0, 1.0);
+            out.slopes[0] = self.law.slope;
+        }
+        fn switching_laws(&self, laws: &mut [SwitchingLaw; MAX_SWITCHING]) {
+            laws[0] = self.law;
+        }
+    }
+
+    fn friction_pair_over_two_seconds(settings: NewmarkSettings) -> (Newmark<2>, FrictionPair) {
+        let mut sys = FrictionPair::new();
+        let zero = Vector::<2>::zeros();
+        let mut nm = Newmark::new(settings, &mut sys, 0.0, &zero, &zero).unwrap();
+        nm.advance_to(&mut sys, 2.0).unwrap();
+        (nm, sys)
+    }
+
+    fn friction_settings() -> NewmarkSettings {
+        NewmarkSettings {
+            step: 1e-3,
+            residual_tolerance: 1e-6,
+            displacement_tolerance: 1e-12,
+            ..NewmarkSettings::default()
+        }
+    }
+
+    #[test]
+    fn switching_damping_keeps_the_answer_and_saves_iterations() {
+        // The matrix of the state at rest carries the element's slope in its band,
+        // 6e4 N s/m: gamma h x 6e4 = 30 kg against masses of 100-150 kg, so while the pair
+        // slips the modified Newton iteration contracts by only ~0.2 per correction and
+        // refreshes its matrix. Carrying the slope of each residual (a rank-1 update) makes
+        // every iterate on one branch exact after one correction (the system is linear there).
+        let reference = friction_pair_over_two_seconds(friction_settings()).0;
+        let plain = friction_pair_over_two_seconds(NewmarkSettings {
+            convergence: ConvergenceTest::Bounded,
+            ..friction_settings()
+        })
+        .0;
+        let switching = friction_pair_over_two_seconds(NewmarkSettings {
+            convergence: ConvergenceTest::Bounded,
+            switching_damping: true,
+            contraction_bound: 0.02,
+            ..friction_settings()
+        })
+        .0;
+        let (r, p, s) = (
+            reference.statistics(),
+            plain.statistics(),
+            switching.statistics(),
+        );
+        // The pair slips: the element switched many times, each a low-rank update.
+        assert!(s.switching_updates >= 8, "{s:?}");
+        assert!(
+            s.residual_evaluations + s.matrix_evaluations * 4
+                < p.residual_evaluations + p.matrix_evaluations * 4,
+            "switching {s:?}\nplain {p:?}"
+        );
+        assert!(s.iterations < p.iterations, "switching {s:?}\nplain {p:?}");
+        // The same discrete solution: a stick-slip run amplifies a tolerance-sized difference
+        // only through the band's slope (6e4 N s/m), so to 1e-9 m of the 1e-2 m motion.
+        let error = (switching.q() - reference.q()).amax();
+        assert!(error < 1e-9, "error {error:e}, reference {r:?}");
+        assert!(reference.q().amax() > 1e-3, "{:?}", reference.q());
+    }
+
+    #[test]
+    fn switching_damping_state_restores_bit_for_bit() {
+        // The slopes the factors carry and those of the update are state: a stepper restored
+        // mid-run (after many switches) replays the rest of the run to the bit.
+        let settings = NewmarkSettings {
+            convergence: ConvergenceTest::Bounded,
+            switching_damping: true,
+            contraction_bound: 0.02,
+            recent_rate_half_life: 0.1,
+            ..friction_settings()
+        };
+        let mut sys = FrictionPair::new();
+        let zero = Vector::<2>::zeros();
+        let mut nm = Newmark::new(settings, &mut sys, 0.0, &zero, &zero).unwrap();
+        nm.advance_to(&mut sys, 0.77).unwrap();
+        assert!(nm.statistics().switching_updates > 0);
+        let mut blob = Vec::new();
+        nm.write_state(&mut blob);
+        assert_eq!(blob.len(), Newmark::<2>::state_len());
+        let mut restored = Newmark::new(settings, &mut sys, 0.0, &zero, &zero).unwrap();
+        restored.read_state(&blob).unwrap();
+        // The system's own record (its last law) is restored by its own state in a model;
+        // here the one evaluation that sets it is repeated.
+        let mut sys2 = FrictionPair::new();
+        let mut r = Vector::<2>::zeros();
+        let mut sys1 = sys;
+        sys1.residual(nm.time(), nm.q(), nm.v(), nm.a(), &mut r);
+        sys2.residual(nm.time(), nm.q(), nm.v(), nm.a(), &mut r);
+        nm.advance_to(&mut sys1, 1.5).unwrap();
+        restored.advance_to(&mut sys2, 1.5).unwrap();
+        for (x, y) in nm
+            .q()
+            .iter()
+            .chain(nm.v())
+            .zip(restored.q().iter().chain(restored.v()))
+        {
+            assert_eq!(x.to_bits(), y.to_bits());
+        }
+    }
+
+    #[test]
+    fn a_correction_that_leaves_a_laws_branch_is_not_predicted() {
+        // The bounded test predicts the residual after a correction from the contraction rate
+        // of one smooth branch: a correction that carries a switching element's rate out of
+        // the interval its law saw (here past the band edge at 5 mm/s) must be verified.
+        let settings = NewmarkSettings {
+            convergence: ConvergenceTest::Bounded,
+            switching_damping: true,
+            ..friction_settings()
+        };
+        let mut sys = FrictionPair::new();
+        let zero = Vector::<2>::zeros();
+        let nm = Newmark::new(settings, &mut sys, 0.0, &zero, &zero).unwrap();
+        let mut laws = [SwitchingLaw::default(); MAX_SWITCHING];
+        laws[0] = SwitchingLaw {
+            slope: 6e4,
+            rate: 0.004,
+            low: -0.005,
+            high: 0.005,
+        };
+        let hg = GAMMA * 1e-3;
+        // A correction da moves the rate by -gamma h u . da = -hg (da2 - da1).
+        let within = Vector::<2>::new(0.0, -0.5 / hg * 1e-3);
+        let beyond = Vector::<2>::new(0.0, -2.0 / hg * 1e-3);
+        assert!(nm.laws_hold(&laws, &within, hg));
+        assert!(!nm.laws_hold(&laws, &beyond, hg));
+        // An element without edges never stops the prediction.
+        laws[0] = SwitchingLaw::default();
+        assert!(nm.laws_hold(&laws, &beyond, hg));
     }
 }

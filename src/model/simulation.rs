@@ -109,6 +109,21 @@ pub const NEWTON_BOUNDED: i32 = 4;
 /// at an iterate is still judged at 1 N. Fewer second residuals per step; it holds the
 /// accuracy table (docs/performance.md, session 9), and is the default since session 9.
 pub const NEWTON_BOUNDED_LOAD: i32 = 5;
+/// `newton_mode` value of the load-scaled bounded prediction (as 5) with an iteration matrix
+/// that carries the suspension's switching damping elements (approximate Coulomb friction in
+/// or out of its band, dampers past their knee) at their slopes of the step before
+/// (newmark.rs `NewmarkSettings::switching_damping`), and the contraction bound lowered to
+/// [`SWITCHING_CONTRACTION_BOUND`] (docs/performance.md, session 10).
+pub const NEWTON_SWITCHING: i32 = 6;
+/// The bounded test's contraction bound of `newton_mode` 6: the true rates of the steps it
+/// accepted on the study cases, with the switching elements carried, were 0.001 in the median
+/// and at most 0.023 on grade 4 (0.1 in `newton_mode` 4 and 5; docs/performance.md, session 10).
+pub const SWITCHING_CONTRACTION_BOUND: f64 = 0.02;
+/// Half-life of `newton_mode` 6's memory of the largest contraction rate its steps measured,
+/// s: on grade 1 (flange contact, wheel lifts) the rates reach 0.09, and every step whose
+/// true residual exceeded its tolerance under the bound 0.02 alone came within 0.1 s after a
+/// step that had measured more than 0.03 (docs/performance.md, session 10).
+pub const RECENT_RATE_HALF_LIFE: f64 = 0.1;
 /// Tolerance of `newton_mode` 5's predicted residual as a fraction of the smallest wheel load
 /// P: 1e-4, so that an unbalanced force of that size moves Q/P by about 1e-4 however far the
 /// wheel unloads (a tolerance of 1e-4 of the static load, 3.3 N, moved max Q/P at a wheel lift
@@ -415,11 +430,11 @@ impl Parameters {
                 "0 <= rail_inclination <= 0.1 rad (1:20 = 0.05, 1:40 = 0.025)",
             );
         }
-        if !(NEWTON_FAST..=NEWTON_BOUNDED_LOAD).contains(&self.newton_mode) {
+        if !(NEWTON_FAST..=NEWTON_SWITCHING).contains(&self.newton_mode) {
             return out(
                 "newton_mode",
                 f64::from(self.newton_mode),
-                "1 (fast), 2 (the reference), 3 (predicted convergence), 4 (bounded prediction) or 5 (bounded prediction at 1e-4 of the smallest wheel load)",
+                "1 (fast), 2 (the reference), 3 (predicted convergence), 4 (bounded prediction), 5 (bounded prediction at 1e-4 of the smallest wheel load) or 6 (5 with the switching suspension damping in the iteration matrix)",
             );
         }
         if !(self.start_position.is_finite() && self.start_position.abs() <= START_POSITION_MAX) {
@@ -982,7 +997,10 @@ impl Simulation {
             // and above the ~1e-2 N noise floor of the contact search's iterative refinement
             // (a 1e-12 m gap tolerance on a 1e9 N/m contact), which a tighter tolerance hits.
             residual_tolerance: 1.0,
-            predicted_residual_fraction: if parameters.newton_mode == NEWTON_BOUNDED_LOAD {
+            predicted_residual_fraction: if matches!(
+                parameters.newton_mode,
+                NEWTON_BOUNDED_LOAD | NEWTON_SWITCHING
+            ) {
                 PREDICTED_RESIDUAL_FRACTION
             } else {
                 0.0
@@ -991,8 +1009,19 @@ impl Simulation {
             displacement_tolerance: 1e-10,
             convergence: match parameters.newton_mode {
                 NEWTON_PREDICTED => ConvergenceTest::Predicted,
-                NEWTON_BOUNDED | NEWTON_BOUNDED_LOAD => ConvergenceTest::Bounded,
+                NEWTON_BOUNDED | NEWTON_BOUNDED_LOAD | NEWTON_SWITCHING => ConvergenceTest::Bounded,
                 _ => ConvergenceTest::Residual,
+            },
+            switching_damping: parameters.newton_mode == NEWTON_SWITCHING,
+            contraction_bound: if parameters.newton_mode == NEWTON_SWITCHING {
+                SWITCHING_CONTRACTION_BOUND
+            } else {
+                NewmarkSettings::default().contraction_bound
+            },
+            recent_rate_half_life: if parameters.newton_mode == NEWTON_SWITCHING {
+                RECENT_RATE_HALF_LIFE
+            } else {
+                0.0
             },
             predictor: if parameters.newton_mode == NEWTON_REFERENCE {
                 Predictor::Linear

@@ -270,6 +270,16 @@ impl PiecewiseLinearDamper {
         non_negative(E, "damping_beyond_knee", self.damping_beyond_knee)
     }
 
+    /// The interval of rates about `v` on which the damping rate is that at `v`, m/s (the
+    /// whole line when the two rates are equal).
+    pub fn slope_interval(&self, v: f64) -> (f64, f64) {
+        if self.damping == self.damping_beyond_knee {
+            (f64::NEG_INFINITY, f64::INFINITY)
+        } else {
+            symmetric_edges(v, self.knee_velocity)
+        }
+    }
+
     /// Force (N) and damping rate dF/dv (N s/m) at the rate `v` (m/s).
     pub fn force(&self, v: f64) -> ForceAndSlope {
         let a = v.abs();
@@ -311,6 +321,28 @@ pub fn approximate_coulomb(v: f64, breakout: f64, band: f64) -> ForceAndSlope {
             force: if v == 0.0 { 0.0 } else { breakout.copysign(v) },
             slope: 0.0,
         }
+    }
+}
+
+/// The interval of rates about `v` on which a law with slope edges at +-`edge` keeps its
+/// slope: [-edge, edge] inside, beyond it out to infinity (m/s or rad/s).
+pub fn symmetric_edges(v: f64, edge: f64) -> (f64, f64) {
+    if v.abs() <= edge {
+        (-edge, edge)
+    } else if v > 0.0 {
+        (edge, f64::INFINITY)
+    } else {
+        (f64::NEG_INFINITY, -edge)
+    }
+}
+
+/// The interval of rates about `v` on which [`approximate_coulomb`] keeps its slope (the
+/// whole line without a breakout force or band).
+pub fn approximate_coulomb_interval(v: f64, breakout: f64, band: f64) -> (f64, f64) {
+    if breakout > 0.0 && band > 0.0 {
+        symmetric_edges(v, band)
+    } else {
+        (f64::NEG_INFINITY, f64::INFINITY)
     }
 }
 
@@ -377,6 +409,18 @@ impl SuspensionUnit {
         self.spring.validate()?;
         self.damper.validate()?;
         self.friction.validate()
+    }
+
+    /// The interval of rates about `v` on which the damping rate of the unit (damper and
+    /// friction) is that at `v`, m/s.
+    pub fn rate_interval(&self, v: f64) -> (f64, f64) {
+        let (a, b) = self.damper.slope_interval(v);
+        let (c, d) = approximate_coulomb_interval(
+            v,
+            self.friction.breakout_force,
+            self.friction.velocity_band,
+        );
+        (a.max(c), b.min(d))
     }
 
     /// Total force at deflection `x` (m) and rate `v` (m/s): F = F_s(x) + F_d(v) + F_f(v).

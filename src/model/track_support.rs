@@ -62,7 +62,8 @@ use crate::model::textfile::KeyValueLine;
 
 use crate::model::newmark::{
     finite_difference_tangents, FailedIterate, IterationMatrices, Newmark, NewmarkError,
-    NewmarkSettings, NewmarkStatistics, SecondOrderSystem, Vector,
+    NewmarkSettings, NewmarkStatistics, SecondOrderSystem, SwitchingDamping, SwitchingLaw, Vector,
+    MAX_SWITCHING,
 };
 use crate::model::wagon::{
     DofMatrix, Dofs, RailMotion, RailMotions, Wagon, WagonError, WheelForces, N_DOF, N_WHEELSETS,
@@ -654,6 +655,34 @@ impl SecondOrderSystem<N_SUPPORTED_DOF> for SupportedWagon<'_> {
 
     fn load_scale(&self) -> f64 {
         self.wagon.load_scale()
+    }
+
+    /// The wagon's switching elements; their rates do not involve the track's coordinates.
+    fn switching_damping(
+        &mut self,
+        t: f64,
+        q: &SupportedDofs,
+        v: &SupportedDofs,
+        a: &SupportedDofs,
+        out: &mut SwitchingDamping<N_SUPPORTED_DOF>,
+    ) {
+        let mut own = SwitchingDamping::<N_DOF>::default();
+        self.wagon.set_rail_motion(Some(rail_motions(q, v)));
+        self.wagon
+            .switching_damping(t, &head(q), &head(v), &head(a), &mut own);
+        out.count = own.count;
+        out.slopes = own.slopes;
+        for (row, own_row) in out.rows.iter_mut().zip(&own.rows) {
+            row.fill(0.0);
+            row.fixed_rows_mut::<N_DOF>(0).copy_from(own_row);
+        }
+        // Leave the whole scratch describing (t, q, v, a).
+        let mut r = SupportedDofs::zeros();
+        self.residual(t, q, v, a, &mut r);
+    }
+
+    fn switching_laws(&self, laws: &mut [SwitchingLaw; MAX_SWITCHING]) {
+        self.wagon.switching_laws(laws);
     }
 }
 

@@ -64,10 +64,11 @@ use crate::model::bodies::{
 use crate::model::contact::{normal_force, Patches, WheelRailContact, WheelsetPose};
 use crate::model::creep::{creepage, CreepSolver};
 use crate::model::newmark::{
-    finite_difference_tangents, IterationMatrices, LuFactors, Matrix, SecondOrderSystem, Vector,
+    finite_difference_tangents, IterationMatrices, LuFactors, Matrix, SecondOrderSystem,
+    SwitchingDamping, SwitchingLaw, Vector, MAX_SWITCHING,
 };
 use crate::model::profile::Side;
-use crate::model::suspension::SuspensionUnit;
+use crate::model::suspension::{approximate_coulomb_interval, SuspensionUnit, UnitForce};
 use crate::model::track::{RailHeight, Track};
 pub use crate::model::vehicle::{
     Connections, CENTRE_PLATE_DAMPING, CENTRE_PLATE_STIFFNESS, DRAFT_GEAR_DAMPING,
@@ -79,6 +80,10 @@ mod coupling;
 pub use coupling::CouplerPoint;
 use coupling::Coupling;
 mod curving;
+mod switching;
+use switching::{
+    CENTRE_PLATE_SLOTS, PRIMARY_SLOTS, SECONDARY_SLOTS, SIDE_PAD_SLOTS, YAW_DAMPER_SLOTS,
+};
 
 /// Degrees of freedom of the wagon (Table 1).
 pub const N_DOF: usize = 48;
@@ -485,6 +490,8 @@ pub struct Wagon {
     moment: [Vector3<f64>; N_BODIES],
     patches: Patches,
     wheel: WheelForces,
+    /// Each switching damping element's law at the last evaluation (switching.rs slots).
+    switching_law: [SwitchingLaw; MAX_SWITCHING],
 }
 
 impl fmt::Debug for Wagon {
@@ -734,6 +741,7 @@ impl Wagon {
             moment: [Vector3::zeros(); N_BODIES],
             patches: Patches::default(),
             wheel: [[WheelForce::default(); 2]; N_WHEELSETS],
+            switching_law: [SwitchingLaw::default(); MAX_SWITCHING],
         })
     }
 
@@ -873,17 +881,29 @@ impl Wagon {
         self.moment[link.a.body] -= arm_a_to_b.cross(&f);
     }
 
-    fn spring_set(&mut self, set: &SpringSet) {
+    /// The three units of `set`; their slopes go to the switching slots from `slot` on.
+    fn spring_set(&mut self, set: &SpringSet, slot: usize) {
         let def = self.deflection(&set.link);
         // The laws return the force with the sign of the deflection of B relative to A; B gets
         // its negative. Vertical: B below A, so B moving up compresses the spring.
-        let fx = set.longitudinal.force(def.d.x, def.rate.x).force;
-        let fy = set.lateral.force(def.d.y, def.rate.y).force;
+        let fx = set.longitudinal.force(def.d.x, def.rate.x);
+        let fy = set.lateral.force(def.d.y, def.rate.y);
         let fz = set
             .vertical
-            .force(set.vertical_static + def.d.z, def.rate.z)
-            .force;
-        self.apply(&set.link, &def, -Vector3::new(fx, fy, fz));
+            .force(set.vertical_static + def.d.z, def.rate.z);
+        let law = |unit: &SuspensionUnit, force: &UnitForce, rate: f64| {
+            let (low, high) = unit.rate_interval(rate);
+            SwitchingLaw {
+                slope: force.damping,
+                rate,
+                low,
+                high,
+            }
+        };
+        self.switching_law[slot] = law(&set.longitudinal, &fx, def.rate.x);
+        self.switching_law[slot + 1] = law(&set.lateral, &fy, def.rate.y);
+        self.switching_law[slot + 2] = law(&set.vertical, &fz, def.rate.z);
+        self.apply(&set.link, &def, -Vector3::new(fx.force, fy.force, fz.force));
     }
 
     fn centre_plates(&mut self) {
@@ -914,7 +934,19 @@ impl Wagon {
             // Friction torque about the car body's z axis against the relative yaw rate.
             let axis = def.rotation_a * Vector3::z();
             let rate = (self.kin[CAR_BODY].omega - self.kin[link.b.body].omega).dot(&axis);
-            let torque = self.centre_plate_friction.torque(rate, load).torque;
+            let law = self.centre_plate_friction.torque(rate, load);
+            let (low, high) = approximate_coulomb_interval(
+                rate,
+                self.centre_plate_friction.breakout_torque(load),
+                self.centre_plate_friction.yaw_rate_band,
+            );
+            self.switching_law[CENTRE_PLATE_SLOTS + k] = SwitchingLaw {
+                slope: law.d_torque_d_rate,
+                rate,
+                low,
+                high,
+            };
+            let torque = law.torque;
             self.moment[link.b.body] += axis * torque;
             self.moment[CAR_BODY] -= axis * torque;
         }
@@ -924,6 +956,17 @@ impl Wagon {
             // Closure: the bolster's pad face rising towards the car body's. Friction against
             // the longitudinal sliding of the faces (relative yaw).
             let pad = self.side_pad.force(def.d.z, def.rate.x);
+            let (low, high) = approximate_coulomb_interval(
+                def.rate.x,
+                self.side_pad.friction_coefficient * pad.normal,
+                self.side_pad.slip_velocity_band,
+            );
+            self.switching_law[SIDE_PAD_SLOTS + j] = SwitchingLaw {
+                slope: pad.d_friction_d_slip,
+                rate: def.rate.x,
+                low,
+                high,
+            };
             self.apply(&link, &def, Vector3::new(-pad.friction, 0.0, -pad.normal));
         }
     }
@@ -934,8 +977,15 @@ impl Wagon {
             let def = self.deflection(&link);
             // The law's force has the sign of B's (the frame's) longitudinal rate relative to
             // the body; the frame gets its negative.
-            let f = self.yaw_damper.force(def.rate.x).force;
-            self.apply(&link, &def, Vector3::new(-f, 0.0, 0.0));
+            let law = self.yaw_damper.force(def.rate.x);
+            let (low, high) = self.yaw_damper.slope_interval(def.rate.x);
+            self.switching_law[YAW_DAMPER_SLOTS + j] = SwitchingLaw {
+                slope: law.slope,
+                rate: def.rate.x,
+                low,
+                high,
+            };
+            self.apply(&link, &def, Vector3::new(-law.force, 0.0, 0.0));
         }
     }
 
@@ -1723,12 +1773,12 @@ impl SecondOrderSystem<N_DOF> for Wagon {
         self.force = [Vector3::zeros(); N_BODIES];
         self.moment = [Vector3::zeros(); N_BODIES];
         let primary = self.primary;
-        for set in &primary {
-            self.spring_set(set);
+        for (i, set) in primary.iter().enumerate() {
+            self.spring_set(set, PRIMARY_SLOTS + 3 * i);
         }
         let secondary = self.secondary;
-        for set in &secondary {
-            self.spring_set(set);
+        for (i, set) in secondary.iter().enumerate() {
+            self.spring_set(set, SECONDARY_SLOTS + 3 * i);
         }
         self.centre_plates();
         self.yaw_dampers();
@@ -1761,6 +1811,21 @@ impl SecondOrderSystem<N_DOF> for Wagon {
 
     fn step_accepted(&mut self, t: f64) {
         self.accept_rail_state(t);
+    }
+
+    fn switching_damping(
+        &mut self,
+        t: f64,
+        q: &Dofs,
+        v: &Dofs,
+        a: &Dofs,
+        out: &mut SwitchingDamping<N_DOF>,
+    ) {
+        self.switching_rows(t, q, v, a, out);
+    }
+
+    fn switching_laws(&self, laws: &mut [SwitchingLaw; MAX_SWITCHING]) {
+        *laws = self.switching_law;
     }
 
     /// The smallest vertical wheel load of the last evaluation, N (0 when a wheel lifts): the
@@ -1824,14 +1889,14 @@ impl Wagon {
         match law {
             0 => {
                 let primary = self.primary;
-                for set in &primary {
-                    self.spring_set(set);
+                for (i, set) in primary.iter().enumerate() {
+                    self.spring_set(set, PRIMARY_SLOTS + 3 * i);
                 }
             }
             1 => {
                 let secondary = self.secondary;
-                for set in &secondary {
-                    self.spring_set(set);
+                for (i, set) in secondary.iter().enumerate() {
+                    self.spring_set(set, SECONDARY_SLOTS + 3 * i);
                 }
             }
             2 => self.centre_plates(),
