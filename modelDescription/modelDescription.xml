@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Generated from src/fmi2/variables.rs by fmu-pack (see README: regenerate modelDescription) -->
-<fmiModelDescription fmiVersion="2.0" modelName="RailWagon" guid="{2089eaa4-987a-9663-377a-9b2599d97e81}" description="Nonlinear 3-D 48-DOF railway wagon on a track with random vertical rail irregularities (Durali and Jalili)" version="0.1.0" generationTool="railwagon fmu-pack" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RailWagon" guid="{34bd4229-2046-3890-d827-1d4acac9814e}" description="Nonlinear 3-D 48-DOF railway wagon on a track with random vertical rail irregularities (Durali and Jalili)" version="0.1.0" generationTool="railwagon fmu-pack" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RailWagon" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m/s">
@@ -1147,8 +1147,8 @@
       <Real declaredType="Length" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 263 -->
-    <ScalarVariable name="newton_mode" valueReference="262" description="Newton iteration of each internal step (docs/performance.md): 1 = quadratic predictor, the same tolerances, 2 = the reference iteration (linear predictor, as before issue 14), 3 = also accept after one correction when the predicted residual is within tolerance (max Q/P moved by up to 1.2 % at a wheel lift), 4 = bounded prediction: accept after any correction when the residual predicted with a contraction rate of at least 0.1 is within 1 N and no wheel&apos;s set of loaded contact patches changed (maxima within 0.3 % of the reference, verdicts identical), 5 = as 4 with the predicted residual within 1e-4 of the smallest wheel load (3.3 N at the static load, never below 1 N; the default: maxima within 0.4 %, verdicts identical)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="1" max="5" start="5"/>
+    <ScalarVariable name="newton_mode" valueReference="262" description="Newton iteration of each internal step (docs/performance.md): 1 = quadratic predictor, the same tolerances, 2 = the reference iteration (linear predictor, as before issue 14), 3 = also accept after one correction when the predicted residual is within tolerance (max Q/P moved by up to 1.2 % at a wheel lift), 4 = bounded prediction: accept after any correction when the residual predicted with a contraction rate of at least 0.1 is within 1 N and no wheel&apos;s set of loaded contact patches changed (maxima within 0.3 % of the reference, verdicts identical), 5 = as 4 with the predicted residual within 1e-4 of the smallest wheel load (3.3 N at the static load, never below 1 N; maxima within 0.4 %, verdicts identical), 6 = as 5 with the iteration matrix carrying the suspension&apos;s friction and damper slopes of the last residual (friction in or out of its velocity band, dampers past their knee) and the contraction rate bound 0.02 with a 0.1 s memory of the rates measured (the default: maxima within 0.7 %, verdicts identical, about 20 % fewer residuals than 5)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="6" start="6"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -29,7 +29,7 @@ use std::path::PathBuf;
 
 use railwagon::model::simulation::{
     Parameters, Simulation, StepOutcome, CREEP_FASTSIM, CREEP_FASTSIM_TABLE, NEWTON_BOUNDED,
-    NEWTON_BOUNDED_LOAD, NEWTON_FAST, NEWTON_REFERENCE,
+    NEWTON_BOUNDED_LOAD, NEWTON_FAST, NEWTON_REFERENCE, NEWTON_SWITCHING,
 };
 
 fn resources() -> PathBuf {
@@ -294,11 +294,11 @@ fn maxima_failures(failures: &[String]) -> Vec<String> {
 }
 
 #[test]
-fn the_load_scaled_bounded_newton_iteration_is_the_default() {
-    // It holds the comparison below (docs/performance.md, session 9) with fewer residuals
-    // than `newton_mode` 4 (the default of sessions 6-8, which holds it too), so it is the
+fn the_switching_damping_newton_iteration_is_the_default() {
+    // It holds the comparison below (docs/performance.md, session 10) with fewer residuals
+    // than `newton_mode` 5 (the default of session 9, which holds it too), so it is the
     // default.
-    assert_eq!(Parameters::default().newton_mode, NEWTON_BOUNDED_LOAD);
+    assert_eq!(Parameters::default().newton_mode, NEWTON_SWITCHING);
 }
 
 #[test]
@@ -407,6 +407,39 @@ fn load_scaled_bounded_newton_against_the_reference_over_every_grade() {
     header_for("reference Newton iteration / newton_mode 5");
     newton_table_over(
         NEWTON_BOUNDED_LOAD,
+        &[1, 2, 3, 4, 5, 6],
+        &[40.0, 70.0, 100.0],
+        false,
+    );
+}
+
+#[test]
+fn switching_damping_newton_keeps_maxima_and_verdicts_on_a_short_run() {
+    // As `load_scaled_bounded_newton_keeps_maxima_and_verdicts_on_a_short_run`, for
+    // `newton_mode` = 6 (mode 5 with the suspension's switching damping in the iteration
+    // matrix and the contraction bound 0.02 with a 0.1-s memory of measured rates).
+    header_for("reference Newton iteration / newton_mode 6");
+    let failures = compare_newton_mode(NEWTON_SWITCHING, 40.0, 4, 2, 100.0);
+    assert!(failures.is_empty(), "{failures:#?}");
+}
+
+#[test]
+#[ignore = "24 runs of 200 m, about a minute; scripts/accuracy-table"]
+fn switching_damping_newton_against_the_reference_over_the_study_cases() {
+    // The table for `newton_mode` = 6, with the rule of
+    // `newton_table_against_the_reference`.
+    header_for("reference Newton iteration / newton_mode 6");
+    newton_table_against_the_reference(NEWTON_SWITCHING);
+}
+
+#[test]
+#[ignore = "108 runs of 200 m, about 4 minutes; the sweep of docs/performance.md, session 10"]
+fn switching_damping_newton_against_the_reference_over_every_grade() {
+    // As `load_scaled_bounded_newton_against_the_reference_over_every_grade`, for mode 6:
+    // every verdict and first trip time asserted, the maxima printed.
+    header_for("reference Newton iteration / newton_mode 6");
+    newton_table_over(
+        NEWTON_SWITCHING,
         &[1, 2, 3, 4, 5, 6],
         &[40.0, 70.0, 100.0],
         false,

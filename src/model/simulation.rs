@@ -107,13 +107,15 @@ pub const NEWTON_BOUNDED: i32 = 4;
 /// the last correction within [`PREDICTED_RESIDUAL_FRACTION`] of the smallest vertical wheel
 /// load of the step's evaluations (3.3 N at the static 33 kN), never below 1 N; the residual
 /// at an iterate is still judged at 1 N. Fewer second residuals per step; it holds the
-/// accuracy table (docs/performance.md, session 9), and is the default since session 9.
+/// accuracy table (docs/performance.md, session 9); the default of session 9.
 pub const NEWTON_BOUNDED_LOAD: i32 = 5;
 /// `newton_mode` value of the load-scaled bounded prediction (as 5) with an iteration matrix
 /// that carries the suspension's switching damping elements (approximate Coulomb friction in
 /// or out of its band, dampers past their knee) at their slopes of the step before
 /// (newmark.rs `NewmarkSettings::switching_damping`), and the contraction bound lowered to
-/// [`SWITCHING_CONTRACTION_BOUND`] (docs/performance.md, session 10).
+/// [`SWITCHING_CONTRACTION_BOUND`], with a memory of the rates measured of half-life
+/// [`RECENT_RATE_HALF_LIFE`]: 21 % fewer residuals per step on the bench case; it holds the
+/// accuracy table, and is the default since session 10 (docs/performance.md).
 pub const NEWTON_SWITCHING: i32 = 6;
 /// The bounded test's contraction bound of `newton_mode` 6: the true rates of the steps it
 /// accepted on the study cases, with the switching elements carried, were 0.001 in the median
@@ -279,7 +281,7 @@ impl Default for Parameters {
             track_model: TRACK_RIGID,
             track_support_file: "track/ballasted_uic60.txt".to_string(),
             rail_inclination: 0.05,
-            newton_mode: NEWTON_BOUNDED_LOAD,
+            newton_mode: NEWTON_SWITCHING,
             start_position: 0.0,
         }
     }
