@@ -37,6 +37,18 @@
 //! A step of a different size (the shortened last step of a communication interval) re-assembles
 //! S from the stored M, C, K without asking the system again.
 //!
+//! # Switching damping elements
+//! A matrix kept over many steps carries each force law at its slope of the moment it was
+//! evaluated. Where a damping slope switches within milliseconds (an approximate Coulomb
+//! friction element entering or leaving its velocity band, a damper passing its knee) that is
+//! what limits the modified iteration's contraction rate. With
+//! `NewmarkSettings::switching_damping` the system declares such elements
+//! ([`SecondOrderSystem::switching_damping`]: each one's rate as a row u_e of v, and its law at
+//! each residual, [`SwitchingLaw`]); after each residual an element whose slope has changed is
+//! carried at its slope of now by a low-rank (Woodbury) update of the kept factors
+//! (`newmark/low_rank.rs`), and the bounded test predicts only while the correction keeps every
+//! element's rate on the branch of its law that the residual saw.
+//!
 //! # Convergence test
 //! After each residual evaluation the correction da is computed; the iterate is accepted when
 //! `|r|_inf <= residual_tolerance` and the displacement correction `beta h^2 |da|_inf <=
@@ -70,7 +82,10 @@
 //! loaded contact patches per wheel), since a patch that appears or vanishes changes the
 //! iteration's rate. On the wagon's
 //! study cases every step so accepted had a true residual of at most 1.2 N, and the maxima stay
-//! within 0.3 % of the reference (docs/performance.md, session 6).
+//! within 0.3 % of the reference (docs/performance.md, session 6). With the switching elements
+//! carried, the rates fall about tenfold and `NewmarkSettings::contraction_bound` may be lower;
+//! `NewmarkSettings::recent_rate_half_life` then keeps the largest rate measured by recent steps
+//! as a further lower bound, decaying (docs/performance.md, session 10).
 //!
 //! The predictor extrapolates a_{n+1} linearly from a_{n-1} and a_n
 //! ([`Predictor::Linear`], the default of [`NewmarkSettings`]) or, after two steps of the same
