@@ -2701,6 +2701,31 @@ mod tests {
             }
         );
         assert!(err.to_string().contains("step"));
+        // The settings of the bounded test's rate: a bound in (0, 1], a memory of finite
+        // non-negative half-life.
+        for (settings, name, value) in [
+            (
+                NewmarkSettings {
+                    contraction_bound: 0.0,
+                    ..Default::default()
+                },
+                "contraction_bound",
+                0.0,
+            ),
+            (
+                NewmarkSettings {
+                    recent_rate_half_life: -0.1,
+                    ..Default::default()
+                },
+                "recent_rate_half_life",
+                -0.1,
+            ),
+        ] {
+            assert_eq!(
+                settings.validate(),
+                Err(NewmarkError::InvalidSetting { name, value })
+            );
+        }
     }
 
     /// Two masses joined by a spring and an approximate Coulomb friction element (paper
