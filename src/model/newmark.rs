@@ -1667,6 +1667,7 @@ fn first_non_finite<const N: usize>(x: &Vector<N>) -> Option<usize> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::model::suspension::{approximate_coulomb, approximate_coulomb_interval};
     use std::f64::consts::PI;
 
     /// m q'' + c q' + k q = 0, exact matrices.
@@ -2751,22 +2752,13 @@ mod tests {
                 law: SwitchingLaw::default(),
             }
         }
-        /// Force and slope of the friction element at rate `w` (the suspension law's form).
+        /// Force and slope of the friction element at rate `w` (suspension.rs, paper Fig. 5b).
         fn friction(&self, w: f64) -> (f64, f64) {
-            if w.abs() <= self.band {
-                (self.breakout * w / self.band, self.breakout / self.band)
-            } else {
-                (self.breakout.copysign(w), 0.0)
-            }
+            let law = approximate_coulomb(w, self.breakout, self.band);
+            (law.force, law.slope)
         }
         fn interval(&self, w: f64) -> (f64, f64) {
-            if w.abs() <= self.band {
-                (-self.band, self.band)
-            } else if w > 0.0 {
-                (self.band, f64::INFINITY)
-            } else {
-                (f64::NEG_INFINITY, -self.band)
-            }
+            approximate_coulomb_interval(w, self.breakout, self.band)
         }
     }
     impl SecondOrderSystem<2> for FrictionPair {
