@@ -1,7 +1,10 @@
 //! One accuracy-table case with a chosen `newton_mode`: prints the maxima the comparison of
 //! tests/fast_mode_accuracy.rs uses, residuals per step and CPU time.
 //! `cargo run --release --example newton_probe speed grade irregularity distance newton_mode [normal_contact] [mu_perturbation]`
-//! (`mu_perturbation` k: the friction coefficient 0.5 (1 + k eps), the accuracy table's noise floor with k = 4)
+//! `[mu_perturbation] [rail_lateral_stiffness] [curve_radius] [track_model]`
+//! (`mu_perturbation` k: the friction coefficient 0.5 (1 + k eps), the accuracy table's noise floor with k = 4;
+//! the last three as the FMU parameters of those names, default 0: a curve starts 10 m in with 0.1 m of cant
+//! and 60-m transitions, as `wagon_bench`'s)
 use std::path::PathBuf;
 
 use railwagon::model::simulation::{Parameters, Simulation, StepOutcome};
@@ -28,6 +31,20 @@ fn main() {
         newton_mode: mode as i32,
         normal_contact: num(6, defaults.normal_contact as f64) as i32,
         mu: defaults.mu * (1.0 + num(7, 0.0) * f64::EPSILON),
+        rail_lateral_stiffness: num(8, 0.0),
+        curve_radius: num(9, 0.0),
+        curve_cant: if num(9, 0.0) != 0.0 { 0.1 } else { 0.0 },
+        curve_start: if num(9, 0.0) != 0.0 {
+            10.0
+        } else {
+            defaults.curve_start
+        },
+        transition_length: if num(9, 0.0) != 0.0 {
+            60.0
+        } else {
+            defaults.transition_length
+        },
+        track_model: num(10, 0.0) as i32,
         ..defaults
     };
     let resources = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("resources");
