@@ -42,6 +42,8 @@ use super::profile::{ProfileError, RailProfile, Side, WheelProfile};
 mod batch;
 mod strips;
 
+pub use strips::window::StripWindow;
+
 /// Everything fixed about a wheel on its rail (Table 3 of the paper unless noted).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ContactGeometry {
@@ -1498,6 +1500,31 @@ impl WheelRailContact {
     /// Non-finite input gives no patches.
     pub fn patches(&self, side: Side, pose: &WheelsetPose, rail_z: f64, out: &mut Patches) {
         self.patches_with(side, pose, rail_z, SCAN_STRIDE, true, out);
+    }
+
+    /// [`WheelRailContact::patches`] with the wheel's [`StripWindow`]: the same patches bit for
+    /// bit; with the strip contact, the node gaps and the window walk are skipped where the
+    /// window proves they would find what they found at its last walk (strips/window.rs).
+    /// `window` is that wheel's alone (one per wheel and side); the other normal models
+    /// leave it alone.
+    pub fn patches_keeping(
+        &self,
+        side: Side,
+        pose: &WheelsetPose,
+        rail_z: f64,
+        window: &mut StripWindow,
+        out: &mut Patches,
+    ) {
+        if self.normal_model != NormalModel::Strips {
+            self.patches(side, pose, rail_z, out);
+            return;
+        }
+        out.count = 0;
+        if !pose_is_finite(pose, rail_z) {
+            window.forget();
+            return;
+        }
+        self.strip_patches_keeping(side, pose, rail_z, window, out);
     }
 
     /// [`WheelRailContact::patches`] with the scan's stride and whether the range table may

@@ -52,6 +52,7 @@
 //! [`contact`]: crate::model::contact
 //! [`creep`]: crate::model::creep
 
+use std::cell::RefCell;
 use std::fmt;
 use std::sync::Arc;
 
@@ -61,7 +62,7 @@ use crate::model::alignment::Alignment;
 use crate::model::bodies::{
     self, BodyError, RigidBody, Vector6, Wheelset, PITCH, ROLL, X, Y, YAW, Z,
 };
-use crate::model::contact::{normal_force, Patches, WheelRailContact, WheelsetPose};
+use crate::model::contact::{normal_force, Patches, StripWindow, WheelRailContact, WheelsetPose};
 use crate::model::creep::{creepage, CreepSolver};
 use crate::model::newmark::{
     finite_difference_tangents, IterationMatrices, LuFactors, Matrix, SecondOrderSystem,
@@ -492,6 +493,9 @@ pub struct Wagon {
     wheel: WheelForces,
     /// Each switching damping element's law at the last evaluation (switching.rs slots).
     switching_law: [SwitchingLaw; MAX_SWITCHING],
+    /// Each wheel's strip window of its last contact call (contact/strips/window.rs): a
+    /// cache, not state (a kept window gives the full walk's bits); forgotten at a restore.
+    strip_windows: RefCell<[[StripWindow; 2]; N_WHEELSETS]>,
 }
 
 impl fmt::Debug for Wagon {
@@ -742,6 +746,9 @@ impl Wagon {
             patches: Patches::default(),
             wheel: [[WheelForce::default(); 2]; N_WHEELSETS],
             switching_law: [SwitchingLaw::default(); MAX_SWITCHING],
+            strip_windows: RefCell::new(core::array::from_fn(|_| {
+                [StripWindow::new(), StripWindow::new()]
+            })),
         })
     }
 
@@ -780,6 +787,24 @@ impl Wagon {
     /// Replaces the recorded wheel forces (a restored FMU state brings its own).
     pub fn set_wheel_forces(&mut self, forces: WheelForces) {
         self.wheel = forces;
+        self.forget_strip_windows();
+    }
+
+    /// Drops every wheel's kept strip window (the next contact calls walk in full).
+    pub fn forget_strip_windows(&mut self) {
+        for w in self.strip_windows.get_mut().iter_mut().flatten() {
+            w.forget();
+        }
+    }
+
+    /// Strip contact calls that kept their wheel's window, and full walks, summed over the
+    /// wheels (a cost counter: contact/strips/window.rs).
+    pub fn strip_window_counts(&self) -> (u64, u64) {
+        self.strip_windows
+            .borrow()
+            .iter()
+            .flatten()
+            .fold((0, 0), |(k, n), w| (k + w.counts().0, n + w.counts().1))
     }
 
     /// Evaluates all forces at (t, q, v) so that [`Wagon::wheel_forces`] describes that state.
@@ -1040,8 +1065,13 @@ impl Wagon {
             yaw: kin.q[YAW],
         };
         let mut patches = self.patches;
-        self.contact
-            .patches(side, &pose, rail.z + input.z, &mut patches);
+        self.contact.patches_keeping(
+            side,
+            &pose,
+            rail.z + input.z,
+            &mut self.strip_windows.borrow_mut()[i][side as usize],
+            &mut patches,
+        );
         let mut wheel = WheelForce {
             rail_y,
             ..WheelForce::default()

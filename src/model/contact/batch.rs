@@ -47,9 +47,9 @@ pub(super) struct Lanes {
     /// Axle coordinate of wheel sample i, (tape offset + s0) + i ds, m, and the sample's
     /// radius, dr/ds and whether it may touch, each followed by `LANES` unused samples so
     /// that every block reads whole arrays of `LANES`.
-    eta: Vec<f64>,
-    radius: Vec<f64>,
-    radius_slope: Vec<f64>,
+    pub(super) eta: Vec<f64>,
+    pub(super) radius: Vec<f64>,
+    pub(super) radius_slope: Vec<f64>,
     contactable: Vec<bool>,
     /// Interval i of the rail table (one fewer than its nodes).
     cells: Vec<RailCell>,
@@ -58,7 +58,15 @@ pub(super) struct Lanes {
     /// Index of the rail table's last node, and that less 1e-9 (`curvature_at`'s clamp).
     last: f64,
     last_k: f64,
+    /// Per interval i of the rail table, the largest |slope| of the linear interpolant
+    /// (|z(i + 1) - z(i)| / du) over the intervals i - `NEAR_CELLS` ..= i + `NEAR_CELLS`,
+    /// 1/1 ([`Lanes::slope_near`]; the strip window's bound, `strips/window.rs`).
+    slope_near: Vec<f64>,
 }
+
+/// How many rail intervals on each side [`Lanes::slope_near`] covers: a point of the linear
+/// rail that moves by at most `NEAR_CELLS` du stays within them.
+pub(super) const NEAR_CELLS: usize = 1;
 
 impl Lanes {
     pub(super) fn new(wheel: &WheelTable, rail: &RailTable, tape_offset: f64) -> Lanes {
@@ -89,6 +97,25 @@ impl Lanes {
             });
         }
         let last = nodes.saturating_sub(1) as f64;
+        let slope: Vec<f64> = cells.iter().map(|c| c.lin.abs() * rail.inv_du).collect();
+        let mut slope_near: Vec<f64> = (0..cells.len())
+            .map(|i| {
+                let (a, b) = (
+                    i.saturating_sub(NEAR_CELLS),
+                    (i + NEAR_CELLS + 1).min(cells.len()),
+                );
+                slope[a..b].iter().fold(0.0f64, |m, &x| m.max(x))
+            })
+            .collect();
+        // Outside the table the linear rail is `NO_RAIL`: continuous with the table only if
+        // its end nodes are (they are, by the table's padding); else no bound next to them.
+        let k = slope_near.len();
+        if rail.z.first().is_some_and(|&z| z != NO_RAIL) {
+            slope_near[..k.min(NEAR_CELLS + 1)].fill(f64::INFINITY);
+        }
+        if rail.z.last().is_some_and(|&z| z != NO_RAIL) {
+            slope_near[k.saturating_sub(NEAR_CELLS + 1)..].fill(f64::INFINITY);
+        }
         let n = wheel.radius.len();
         let padded = |v: &[f64], fill: f64| {
             let mut p = v.to_vec();
@@ -107,7 +134,22 @@ impl Lanes {
             inv_du: rail.inv_du,
             last,
             last_k: last - 1e-9,
+            slope_near,
         }
+    }
+
+    /// A bound on |d(height_linear)/du| over [u - `NEAR_CELLS` du, u + `NEAR_CELLS` du] (the
+    /// linear rail is continuous, `NO_RAIL` outside the table: there the nearest interval's
+    /// entry, which covers every interval in reach); +inf for a NaN u or no table.
+    #[inline]
+    pub(super) fn slope_near(&self, u: f64) -> f64 {
+        let x = (u - self.u0) * self.inv_du;
+        let n = self.slope_near.len();
+        if x.is_nan() || n == 0 {
+            return f64::INFINITY;
+        }
+        let i = x.clamp(0.0, (n - 1) as f64) as usize;
+        self.slope_near[i]
     }
 
     /// The interval holding table coordinate `x` (clamped into the table), its index as a
@@ -177,7 +219,7 @@ pub(super) fn block_of<const N: usize>(v: &[f64], from: usize) -> &[f64; N] {
 /// on its own the compiler vectorises it, two lanes per SSE2 or four per AVX2 instruction;
 /// inlined into the search it did not).
 #[inline(always)]
-fn envelope_block(
+pub(super) fn envelope_block(
     f: &Frame,
     eta: &[f64; LANES],
     r: &[f64; LANES],

@@ -40,6 +40,8 @@ use super::{
     batch, hertz_shape, hertz_stiffness, ContactPatch, Frame, HertzTable, Patches,
     WheelRailContact, WheelTable, MAX_PATCHES, MIN_CURVATURE,
 };
+
+pub(super) mod window;
 use crate::model::contact::WheelsetPose;
 use crate::model::profile::Side;
 
@@ -556,9 +558,30 @@ impl WheelRailContact {
         out: &mut Patches,
     ) {
         out.count = 0;
-        let Some((f, reach_lo, last, mut lo, hi)) = self.strip_span(side, pose, narrow) else {
+        let Some(span) = self.strip_span(side, pose, narrow) else {
             return;
         };
+        self.strip_walk(span, rail_z, narrow, None, out);
+    }
+
+    /// [`Self::strip_patches`] from the span on: the walk over the intervals and the strips
+    /// of those that are not clear. With `keep` (a narrow call), what the walk found is
+    /// recorded there (`window.rs`: the strip ranges evaluated and the slack of every test
+    /// the walk made), so that a later call can prove it would find the same; without it
+    /// (inlined with `None`), nothing is recorded.
+    #[inline(always)]
+    pub(super) fn strip_walk(
+        &self,
+        (f, reach_lo, last, mut lo, hi): (Frame, usize, usize, usize, usize),
+        rail_z: f64,
+        narrow: bool,
+        mut keep: Option<&mut window::StripWindow>,
+        out: &mut Patches,
+    ) {
+        let window_lo = lo;
+        if let Some(w) = keep.as_deref_mut() {
+            w.begin();
+        }
         let from = lo.saturating_sub(GAP_EXTEND).max(reach_lo);
         let mut cache = GapCache::empty();
         cache.fill(self, &f, rail_z, from, hi + 2, last);
@@ -624,6 +647,9 @@ impl WheelRailContact {
             };
             if clear {
                 self.add_strips(&f, rail_z, seg_a, seg_b, &mut runs);
+                if let Some(w) = keep.as_deref_mut() {
+                    w.segment(seg_a, seg_b, true);
+                }
                 seg_b = seg_a;
                 runs.open = false;
                 // Past the window: stop once clear with the gap not falling outwards.
@@ -643,6 +669,9 @@ impl WheelRailContact {
                 let (a, b) = st.of(k);
                 if a != seg_b {
                     self.add_strips(&f, rail_z, seg_a, seg_b, &mut runs);
+                    if let Some(w) = keep.as_deref_mut() {
+                        w.segment(seg_a, seg_b, false);
+                    }
                     seg_a = a;
                 }
                 seg_b = b;
@@ -650,6 +679,13 @@ impl WheelRailContact {
             k += 1;
         }
         self.add_strips(&f, rail_z, seg_a, seg_b, &mut runs);
+        if let Some(w) = keep {
+            w.segment(seg_a, seg_b, false);
+            // The walk's tests k in [lo, walk_end): it stopped at k (a break) or ran to `last`.
+            let walk_end = if k < last { k + 1 } else { last };
+            let span = (f, reach_lo, last, window_lo, hi);
+            w.finish(self, span, rail_z, &mut cache, lo, walk_end);
+        }
         self.patches_from_runs(&f, &mut runs, out);
     }
 
