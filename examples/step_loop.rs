@@ -57,10 +57,10 @@ fn main() {
         cpu / steps as f64 * 1e6,
         sim.time() / cpu
     );
-    let (kept, walked) = sim.wagon().strip_window_counts();
+    let (kept, rechecked, walked) = sim.wagon().strip_window_counts();
     if kept + walked > 0 {
         println!(
-            "strip windows kept in {kept} of {} strip contact calls ({:.1} %)",
+            "strip windows kept in {kept} of {} strip contact calls ({:.1} %; {rechecked} with near tests recomputed)",
             kept + walked,
             100.0 * kept as f64 / (kept + walked) as f64
         );

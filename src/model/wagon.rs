@@ -797,14 +797,18 @@ impl Wagon {
         }
     }
 
-    /// Strip contact calls that kept their wheel's window, and full walks, summed over the
-    /// wheels (a cost counter: contact/strips/window.rs).
-    pub fn strip_window_counts(&self) -> (u64, u64) {
+    /// Strip contact calls that kept their wheel's window (of them, with near tests
+    /// recomputed), and full walks, summed over the wheels (cost counters:
+    /// contact/strips/window.rs).
+    pub fn strip_window_counts(&self) -> (u64, u64, u64) {
         self.strip_windows
             .borrow()
             .iter()
             .flatten()
-            .fold((0, 0), |(k, n), w| (k + w.counts().0, n + w.counts().1))
+            .fold((0, 0, 0), |(k, r, n), w| {
+                let (dk, dr, dn) = w.counts();
+                (k + dk, r + dr, n + dn)
+            })
     }
 
     /// Evaluates all forces at (t, q, v) so that [`Wagon::wheel_forces`] describes that state.

@@ -1,6 +1,6 @@
 //! The strip contact's window kept between calls (issue 14): the same patches, bit for bit,
-//! without the node gaps and the window walk where a bound proves the walk would find what
-//! it found last time.
+//! without the node gaps and the window walk where the walk provably finds what it found
+//! last time.
 //!
 //! # What the walk decides, and from what
 //! A strip contact call ([`WheelRailContact::strip_patches`]) evaluates the strips of the
@@ -20,31 +20,43 @@
 //! which depends on the indices alone). The strips then evaluated, their order and every
 //! operation on them are a function of the frame, `rail_z` and the list of strip ranges
 //! the tests selected: given the same list, [`WheelRailContact::add_strips`] and
-//! `patches_from_runs` give the same bits.
+//! `patches_from_runs` give the same bits. So a call may replay the held list wherever
+//! every test the held walk made would give the same answer at the new pose.
 //!
-//! # The slack of a test, and the bound on the gaps' change
-//! If every finite node gap the tests read changes by at most E (the non-finite ones, +inf
-//! where a sample cannot touch and NaN past the reach, depend on the indices only), lower
-//! changes by at most E, each second difference by 4 E, dip by 2 E, and a difference of two
-//! gaps by 2 E. So a test keeps its answer while E is below its slack: |lower - dip| / 3
-//! (|lower - SKIP_GAP| where the dip is `SKIP_GAP`), |g_a - g_b| / 2 for an order, and for
-//! the extension's conjunction the smaller of the two slacks where it holds and the larger
-//! of those that fail where it does not. The walk's slack is the smallest over its tests.
-//!
-//! The bound E on the node gaps' change between the walk's pose (subscript o) and a new one
-//! (n), every node i of the tests at once: with the frame's floats (`Frame`: the lateral
-//! shift y_w, the height Z, sin and cos of the roll phi' and of the yaw psi', tan psi'), the
-//! envelope point is (u, z) = (y_w + q_u cos phi' - q_z sin phi', Z + q_u sin phi' + q_z
-//! cos phi') with the yawed slice's q = (eta cos psi' + r sin theta sin psi', -r cos theta),
-//! sin theta = clamp(-r' tan psi', +-0.95), and g = z - H(u) - rail_z with H the linear rail.
-//! Writing q = q_ref + (q - q_ref) about the nodes' middle q_ref = (eta_mid, -r_mid):
+//! # When a test keeps its answer
+//! Write the change of every finite node gap the tests read as a common part and the rest,
+//! dg_i = C + e_i with |e_i| <= E (the non-finite gaps, +inf where a sample cannot touch and
+//! NaN past the reach, depend on the indices only). A common shift moves `lower` by C and
+//! leaves the second differences and the orders alone, so with m = lower - dip at the walk
+//! and D a difference of two gaps there:
 //!
 //! ```text
+//!   lower > dip  keeps its answer if  m + C > 3 E  (it held)  or  m + C < -3 E  (it failed)
+//!   an order     keeps its answer if  |D| > 2 E
+//! ```
+//!
+//! (`lower` moves by C +- E, each second difference by 4 E, so the dip by 2 E; the extension's
+//! conjunction keeps a true answer if both parts do, a false one if a failed part does.)
+//! The tests far from their edge are summarised by three numbers (the smallest m among
+//! those that held, the smallest -m among those that failed, the smallest |D|); up to
+//! `MAX_NEAR` tests near it (either slack below `NEAR_SLACK`) are held one by one, and one
+//! that the bound cannot keep is recomputed from its four gaps at the new pose (the same
+//! bits as a walk would compute, `node_gaps`): if it gives the held answer, it stands.
+//!
+//! # The bound on the gaps' change
+//! Between the walk's pose (subscript o) and a new one (n), every node i of the tests at
+//! once: with the frame's floats (`Frame`: the lateral shift y_w, the height Z, sin and cos
+//! of the roll phi' and of the yaw psi', tan psi'), the envelope point is (u, z) = (y_w +
+//! q_u cos phi' - q_z sin phi', Z + q_u sin phi' + q_z cos phi') with the yawed slice's
+//! q = (eta cos psi' + r sin theta sin psi', -r cos theta), sin theta = clamp(-r' tan psi',
+//! +-0.95), and g = z - H(u) - rail_z with H the linear rail. Writing q = q_ref + (q - q_ref)
+//! about the nodes' middle q_ref = (eta_mid, -r_mid):
+//!
+//! ```text
+//!   C = dZ - d rail_z + q_ref,u d(sin) + q_ref,z d(cos)
 //!   |du| <= |dy_w + q_ref,u d(cos) - q_ref,z d(sin)| + W_u |d(cos)| + W_z |d(sin)|
 //!           + |cos_o| |dq_u| + |sin_o| |dq_z|                                    = B
-//!   |dz - d rail_z| <= |dZ - d rail_z + q_ref,u d(sin) + q_ref,z d(cos)| + W_u |d(sin)|
-//!           + W_z |d(cos)| + |sin_o| |dq_u| + |cos_o| |dq_z|                       = A
-//!   |dg| <= A + S B
+//!   E = W_u |d(sin)| + W_z |d(cos)| + |sin_o| |dq_u| + |cos_o| |dq_z| + S B + round-off
 //! ```
 //!
 //! with W_u, W_z the nodes' spread about q_ref (from their eta and radius ranges), |dq_u| <=
@@ -53,21 +65,22 @@
 //! clamp does not stretch), s_max = min(0.95, |r'|_max max |tan psi'|) bounding |sin theta|
 //! at both poses; and S the largest |slope| of the linear rail within `NEAR_CELLS` rail
 //! intervals of every node's u at the walk (`batch::Lanes::slope_near`), which holds while
-//! B < `NEAR_CELLS` du. The first bracket of each is the wheel's own motion relative to its
-//! rail at the nodes' middle (the wheelset's height and roll and the rail input's height
-//! cancel there as they do in the gap); the rest is small with the window's width. The
-//! flexible rail's shift and the lateral irregularity move y_w (the pose the search sees),
-//! the vertical ones `rail_z`. Round-off: every float of this chain is below a few metres,
-//! so a gap is computed to about 1e-14 (1 + S) m and a test's sums to 1e-14 m;
-//! `ROUND_OFF` (1 + S) covers both poses' with a factor of 100 (a test reading a gap
-//! beyond `GAP_LIMIT` is never kept).
+//! B < `NEAR_CELLS` du. C is the wheel's own motion relative to its rail at the nodes'
+//! middle (the wheelset's height and roll and the rail input's height cancel there as they do
+//! in the gap); E is small with the window's width and the rail's slope. The flexible rail's
+//! shift and the lateral irregularity move y_w (the pose the search sees), the vertical ones
+//! `rail_z`. Round-off: every float of this chain is below a few metres, so a gap is
+//! computed to about 1e-14 (1 + S) m and a test's sums to 1e-14 m; `ROUND_OFF` (1 + S)
+//! in E covers both poses' with a factor of 100 (a test reading a gap beyond `GAP_LIMIT` is
+//! never kept), and 1e-9 of C's terms its own rounding.
 //!
 //! The window is kept when the span (the reach, the range table's window) is the same
-//! indices and E < slack; the reference stays the walk's pose (a kept call does not move
-//! it), so the bound holds however many calls keep it. A call that cannot prove it walks
-//! in full and records anew. The record is a cache, not state: whichever walk it holds,
-//! a kept call gives that of a full walk at its own pose, so a restored or cloned wagon gives
-//! the same bits with or without it (the wagon forgets it at a restore all the same).
+//! indices and every test keeps its answer; the reference stays the walk's pose (a kept call
+//! does not move it), so the proof holds however many calls keep it. A call that cannot
+//! prove it walks in full and records anew. The record is a cache, not state: whichever walk
+//! it holds, a kept call gives that of a full walk at its own pose, so a restored or cloned
+//! wagon gives the same bits with or without it (the wagon forgets it at a restore all the
+//! same).
 
 use super::{interval_clear, GapCache, Run, Runs, DIP_MARGIN, MAX_RUNS, SKIP_GAP};
 use crate::model::contact::batch::{self, NEAR_CELLS};
@@ -77,9 +90,18 @@ use crate::model::profile::Side;
 /// Most strip ranges a kept window holds (1-3 in running; more: not kept).
 const MAX_SEGMENTS: usize = 8;
 
+/// Most tests near their edge held one by one (the rest join the summary: still proven).
+const MAX_NEAR: usize = 8;
+
+/// A test whose slack (|m| / 3 or |D| / 2) is below this is held one by one, m.
+const NEAR_SLACK: f64 = 2e-6;
+
 /// Round-off allowance per unit of (1 + S), m (see the module docs: about 100x what a gap
 /// and a test's sums can differ by through rounding alone).
 const ROUND_OFF: f64 = 1e-12;
+
+/// Most nodes the tests of a kept walk read (a longer walk is not kept).
+const TEST_NODES: usize = 160;
 
 /// A test reading a finite gap beyond this is not kept, m (the round-off allowance assumes
 /// gaps of a few metres at most; a wheel off its rail reads `NO_RAIL` gaps of about 1 m).
@@ -91,6 +113,143 @@ struct Segment {
     from: u32,
     to: u32,
     close: bool,
+}
+
+/// Which of the walk's tests (module docs).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+enum Kind {
+    /// The walk's test of interval k (`walk_test`).
+    #[default]
+    Walk,
+    /// The start's extension at interval k (`stop_test`).
+    Stop,
+    /// Past the window's end: whether the gap falls outwards after interval k.
+    Falling,
+}
+
+/// One part of a test: its answer and its margin (m = lower - dip, or D = g_a - g_b), m;
+/// `None`: fixed by the indices.
+type Part = Option<(bool, f64)>;
+
+/// What one test read and answered: its `lower > dip` part and its order part.
+#[derive(Debug, Clone, Copy, Default)]
+struct Test {
+    k: u32,
+    kind: Kind,
+    answer: bool,
+    dip: Part,
+    order: Part,
+}
+
+/// lower - dip of `interval_clear` on the gaps at k - 1 .. k + 2 (g_k, g_(k+1) finite): its
+/// answer is `> 0` (the sign of a difference of floats is exact).
+#[inline(always)]
+fn dip_margin([gm, g0, g1, g2]: [f64; 4]) -> f64 {
+    let (d0, d1) = (gm - 2.0 * g0 + g1, g0 - 2.0 * g1 + g2);
+    let dip = if d0.is_finite() && d1.is_finite() {
+        0.5 * d0.abs().max(d1.abs()) + DIP_MARGIN
+    } else {
+        SKIP_GAP
+    };
+    g0.min(g1) - dip
+}
+
+impl Test {
+    /// The test of `kind` at interval k on its four gaps (k - 1 .. k + 2, NaN outside the
+    /// reach), as the walk makes it.
+    #[inline]
+    fn of(kind: Kind, k: usize, g: [f64; 4]) -> Test {
+        let [gm, g0, g1, g2] = g;
+        let dip_part = || {
+            let (d0, d1) = (gm - 2.0 * g0 + g1, g0 - 2.0 * g1 + g2);
+            let clear = interval_clear(g0, g1, d0, d1);
+            let lower = g0.min(g1);
+            // +inf (no sample there can touch) or NaN (neither in reach): fixed.
+            let dip = if d0.is_finite() && d1.is_finite() {
+                0.5 * d0.abs().max(d1.abs()) + DIP_MARGIN
+            } else {
+                SKIP_GAP
+            };
+            (clear, lower.is_finite().then_some(lower - dip))
+        };
+        let order = |a: f64, b: f64, answer: bool| {
+            (a.is_finite() && b.is_finite()).then_some((answer, a - b))
+        };
+        let (answer, dip, order) = match kind {
+            Kind::Walk => {
+                if !(g0.is_finite() && g1.is_finite()) {
+                    (true, None, None)
+                } else {
+                    let (clear, m) = dip_part();
+                    (clear, m.map(|m| (clear, m)), None)
+                }
+            }
+            Kind::Stop => {
+                let (clear, m) = dip_part();
+                let rising = g0 >= g1;
+                (
+                    clear && rising,
+                    m.map(|m| (clear, m)),
+                    order(g0, g1, rising),
+                )
+            }
+            Kind::Falling => {
+                let falling = g2 < g1;
+                (falling, None, order(g1, g2, falling))
+            }
+        };
+        Test {
+            k: k as u32,
+            kind,
+            answer,
+            dip,
+            order,
+        }
+    }
+
+    /// The parts whose answers must stand for the test's to: both of a conjunction that
+    /// held; of one that failed, a failed part (the one with the larger slack).
+    #[inline]
+    fn needed(&self) -> (Part, Part) {
+        if self.kind != Kind::Stop || self.answer {
+            return (self.dip, self.order);
+        }
+        let failed = |p: Part| p.filter(|&(a, _)| !a);
+        match (failed(self.dip), failed(self.order)) {
+            (Some(d), Some(o)) => {
+                if d.1.abs() / 3.0 >= o.1.abs() / 2.0 {
+                    (Some(d), None)
+                } else {
+                    (None, Some(o))
+                }
+            }
+            // One failed part that can move (if the other failed too, fixed by the
+            // indices, this asks more than needed), or none: fixed.
+            (d, o) => (d, o),
+        }
+    }
+
+    /// The test's smaller slack of its needed parts for no common shift, m.
+    #[inline]
+    fn slack(&self) -> f64 {
+        let (d, o) = self.needed();
+        let sd = d.map_or(f64::INFINITY, |(_, m)| m.abs() / 3.0);
+        let so = o.map_or(f64::INFINITY, |(_, x)| x.abs() / 2.0);
+        sd.min(so)
+    }
+
+    /// Whether the bound (common shift `c`, the rest within `e`) keeps the test's answer.
+    #[inline]
+    fn kept(&self, c: f64, e: f64) -> bool {
+        let (d, o) = self.needed();
+        d.is_none_or(|(held, m)| {
+            if held {
+                m + c > 3.0 * e
+            } else {
+                m + c < -3.0 * e
+            }
+        }) && o.is_none_or(|(_, x)| x.abs() > 2.0 * e)
+    }
 }
 
 /// What one wheel's last full strip walk found, to prove a later call would find the same
@@ -108,8 +267,14 @@ pub struct StripWindow {
     count: usize,
     /// More ranges than `MAX_SEGMENTS`: not kept.
     overflow: bool,
-    /// The smallest slack of the walk's tests, m.
-    slack: f64,
+    /// The tests far from their edge: the smallest m of the `lower > dip` parts that held,
+    /// the smallest -m of those that failed, the smallest |D| of the orders, m.
+    held_by: f64,
+    failed_by: f64,
+    ordered_by: f64,
+    /// The tests near their edge, one by one.
+    near: [Test; MAX_NEAR],
+    near_count: usize,
     /// The tests' nodes: axle coordinate range, radius range, largest |dr/ds|, and the
     /// largest |slope| of the linear rail near their u at the walk.
     eta_lo: f64,
@@ -118,8 +283,10 @@ pub struct StripWindow {
     r_max: f64,
     dr_max: f64,
     rail_slope: f64,
-    /// Calls that kept the walk, and full walks (a cost counter).
+    /// Calls that kept the walk (of them, with tests recomputed), and full walks (cost
+    /// counters).
     kept: u64,
+    rechecked: u64,
     walked: u64,
 }
 
@@ -149,7 +316,11 @@ impl StripWindow {
             segments: [Segment::default(); MAX_SEGMENTS],
             count: 0,
             overflow: false,
-            slack: 0.0,
+            held_by: 0.0,
+            failed_by: 0.0,
+            ordered_by: 0.0,
+            near: [Test::default(); MAX_NEAR],
+            near_count: 0,
             eta_lo: 0.0,
             eta_hi: 0.0,
             r_min: 0.0,
@@ -157,6 +328,7 @@ impl StripWindow {
             dr_max: 0.0,
             rail_slope: 0.0,
             kept: 0,
+            rechecked: 0,
             walked: 0,
         }
     }
@@ -166,9 +338,10 @@ impl StripWindow {
         self.held = false;
     }
 
-    /// (calls that kept the held walk, full walks) since this window was made.
-    pub fn counts(&self) -> (u64, u64) {
-        (self.kept, self.walked)
+    /// (calls that kept the held walk, of them with a test recomputed, full walks) since
+    /// this window was made.
+    pub fn counts(&self) -> (u64, u64, u64) {
+        (self.kept, self.rechecked, self.walked)
     }
 
     /// A walk begins: nothing held until it finishes.
@@ -200,9 +373,29 @@ impl StripWindow {
         }
     }
 
-    /// The walk has ended: its tests' slack (the extension's tests from `window_lo` - 1
-    /// down to `lo` - 1, where it stopped, or to the reach; the walk's at k in
-    /// [`lo`, `walk_end`)) and its nodes' ranges, recomputed from the walk's gaps.
+    /// One test of the walk: held one by one if near its edge and there is room, else
+    /// summarised.
+    #[inline]
+    fn add(&mut self, t: Test) {
+        if t.slack() < NEAR_SLACK && self.near_count < MAX_NEAR {
+            self.near[self.near_count] = t;
+            self.near_count += 1;
+            return;
+        }
+        let (d, o) = t.needed();
+        match d {
+            Some((true, m)) => self.held_by = self.held_by.min(m),
+            Some((false, m)) => self.failed_by = self.failed_by.min(-m),
+            None => {}
+        }
+        if let Some((_, x)) = o {
+            self.ordered_by = self.ordered_by.min(x.abs());
+        }
+    }
+
+    /// The walk has ended: its tests (the extension's from `window_lo` - 1 down to `lo` - 1,
+    /// where it stopped, or to the reach; the walk's at k in [`lo`, `walk_end`)) and its
+    /// nodes' ranges, recomputed from the walk's gaps.
     #[allow(clippy::too_many_arguments)]
     pub(super) fn finish(
         &mut self,
@@ -214,43 +407,62 @@ impl StripWindow {
         walk_end: usize,
     ) {
         self.walked += 1;
-        let mut wild = false;
-        let mut four = |k: usize| {
-            let mut g = [f64::NAN; 4];
-            if k > reach_lo {
-                g[0] = cache.get(c, &f, rail_z, k - 1);
-            }
-            g[1] = cache.get(c, &f, rail_z, k);
-            g[2] = cache.get(c, &f, rail_z, k + 1);
-            if k + 2 <= last {
-                g[3] = cache.get(c, &f, rail_z, k + 2);
-            }
-            wild |= g.iter().any(|x| x.is_finite() && x.abs() >= GAP_LIMIT);
-            g
-        };
-        let mut slack = f64::INFINITY;
-        let mut consistent = true;
+        (self.held_by, self.failed_by, self.ordered_by) =
+            (f64::INFINITY, f64::INFINITY, f64::INFINITY);
+        self.near_count = 0;
         let ext_lo = if lo > reach_lo { lo - 1 } else { reach_lo };
-        for k in ext_lo..window_lo {
-            let (stop, s) = stop_test(four(k));
-            consistent &= stop == (lo > reach_lo && k + 1 == lo);
-            slack = slack.min(s);
-        }
-        for k in lo..walk_end {
-            let g = four(k);
-            let (clear, s) = walk_test(g);
-            slack = slack.min(s);
-            if clear && k + 1 >= hi {
-                slack = slack.min(order_slack(g[2], g[3]));
-                let falling = g[3] < g[2];
-                consistent &= falling || k + 1 == walk_end;
-            }
-        }
-        // The nodes the tests read.
+        // The nodes the tests read (k - 1 .. k + 2 of each), within the reach, and their
+        // gaps as the walk read them (held by the cache).
         let (n_lo, n_hi) = (
             ext_lo.min(lo).saturating_sub(1).max(reach_lo),
             (window_lo.max(walk_end) + 1).min(last),
         );
+        if n_hi >= n_lo + TEST_NODES {
+            self.held = false;
+            return;
+        }
+        // Node i at gaps[i + 1 - n_lo], NaN around them (read only outside the reach).
+        let mut gaps = [f64::NAN; TEST_NODES + 4];
+        let mut wild = false;
+        for (i, g) in (n_lo..=n_hi).zip(gaps[1..].iter_mut()) {
+            *g = cache.get(c, &f, rail_z, i);
+            wild |= g.abs() >= GAP_LIMIT && g.is_finite();
+        }
+        // Interval k's four gaps (k - 1 .. k + 2, NaN outside the reach, as the walk reads them).
+        let four = |k: usize| -> [f64; 4] {
+            let b = k - n_lo;
+            [gaps[b], gaps[b + 1], gaps[b + 2], gaps[b + 3]]
+        };
+        let mut consistent = true;
+        for k in ext_lo..window_lo {
+            let t = Test::of(Kind::Stop, k, four(k));
+            consistent &= t.answer == (lo > reach_lo && k + 1 == lo);
+            self.add(t);
+        }
+        for k in lo..walk_end {
+            let g = four(k);
+            // The walk's test (`Test::of`'s, summarised here unless near its edge: most are
+            // far, deep in contact or well clear).
+            let clear = if g[1].is_finite() && g[2].is_finite() {
+                let m = dip_margin(g);
+                let clear = m > 0.0;
+                if m.abs() < 3.0 * NEAR_SLACK {
+                    self.add(Test::of(Kind::Walk, k, g));
+                } else if clear {
+                    self.held_by = self.held_by.min(m);
+                } else {
+                    self.failed_by = self.failed_by.min(-m);
+                }
+                clear
+            } else {
+                true
+            };
+            if clear && k + 1 >= hi {
+                let t = Test::of(Kind::Falling, k, g);
+                consistent &= t.answer || k + 1 == walk_end;
+                self.add(t);
+            }
+        }
         let l = &c.lanes;
         let (mut eta_lo, mut eta_hi) = (f64::INFINITY, f64::NEG_INFINITY);
         let (mut r_min, mut r_max, mut dr_max) = (f64::INFINITY, 0.0f64, 0.0f64);
@@ -282,26 +494,20 @@ impl StripWindow {
         let finite = [eta_lo, eta_hi, r_min, r_max, dr_max, rail_slope]
             .iter()
             .all(|x| x.is_finite());
-        *self = StripWindow {
-            held: consistent && !wild && !self.overflow && finite && slack > 0.0,
-            frame: f,
-            rail_z,
-            span: [reach_lo, last, window_lo, hi],
-            slack,
-            eta_lo,
-            eta_hi,
-            r_min,
-            r_max,
-            dr_max,
-            rail_slope,
-            ..*self
-        };
+        self.held = consistent && !wild && !self.overflow && finite;
+        self.frame = f;
+        self.rail_z = rail_z;
+        self.span = [reach_lo, last, window_lo, hi];
+        (self.eta_lo, self.eta_hi) = (eta_lo, eta_hi);
+        (self.r_min, self.r_max, self.dr_max) = (r_min, r_max, dr_max);
+        self.rail_slope = rail_slope;
     }
 
-    /// A bound on how much any node gap of the held walk's tests can have changed at frame
-    /// `f` over `rail_z`, round-off included (module docs); +inf where it cannot be bounded.
+    /// The node gaps' change at frame `f` over `rail_z` against the held walk's: its common
+    /// part C and a bound E on the rest, round-off included (module docs); `None` where it
+    /// cannot be bounded.
     #[inline]
-    fn gap_change_bound(&self, c: &WheelRailContact, f: &Frame, rail_z: f64) -> f64 {
+    fn gap_change(&self, c: &WheelRailContact, f: &Frame, rail_z: f64) -> Option<(f64, f64)> {
         let o = &self.frame;
         let (dyw, dsf, dcf) = (f.yw - o.yw, f.sf - o.sf, f.cf - o.cf);
         let (dsps, dcps, dtps) = (f.sps - o.sps, f.cps - o.cps, f.tps - o.tps);
@@ -330,93 +536,104 @@ impl StripWindow {
             + w_z * dsf.abs()
             + o.cf.abs() * dq_u
             + o.sf.abs() * dq_z;
-        let vertical = (dz + u_ref * dsf + z_ref * dcf).abs()
-            + w_u * dsf.abs()
-            + w_z * dcf.abs()
-            + o.sf.abs() * dq_u
-            + o.cf.abs() * dq_z;
         // The rail's slope bound holds within NEAR_CELLS intervals (0.1 % for the rounding
         // of the table coordinate).
         let reach = 0.999 * NEAR_CELLS as f64 * c.rail.du;
         if lateral.is_nan() || lateral >= reach {
-            return f64::INFINITY;
+            return None;
         }
-        (vertical + self.rail_slope * lateral) * (1.0 + 1e-9) + ROUND_OFF * (1.0 + self.rail_slope)
+        let (c_z, c_sf, c_cf) = (dz, u_ref * dsf, z_ref * dcf);
+        let common = c_z + c_sf + c_cf;
+        let rest = w_u * dsf.abs()
+            + w_z * dcf.abs()
+            + o.sf.abs() * dq_u
+            + o.cf.abs() * dq_z
+            + self.rail_slope * lateral
+            + 1e-9 * (c_z.abs() + c_sf.abs() + c_cf.abs());
+        Some((
+            common,
+            rest * (1.0 + 1e-9) + ROUND_OFF * (1.0 + self.rail_slope),
+        ))
     }
 
-    /// Whether the held walk is what a walk at frame `f` over `rail_z` with this span would
-    /// find (module docs).
+    /// Whether the span is the held walk's and the bound keeps every test's answer (without
+    /// recomputing any).
     #[inline]
-    fn holds(
+    fn provable(
         &self,
         c: &WheelRailContact,
-        (f, reach_lo, last, lo, hi): &(Frame, usize, usize, usize, usize),
+        span: &(Frame, usize, usize, usize, usize),
         rail_z: f64,
-    ) -> bool {
-        self.held
+    ) -> Option<(f64, f64)> {
+        let (f, reach_lo, last, lo, hi) = span;
+        let same = self.held
             && self.span == [*reach_lo, *last, *lo, *hi]
             && f.sign == self.frame.sign
             // (The round-off allowance assumes the pose's floats below a few metres.)
             && f.yw.abs() < 1.0
             && f.z.abs() < 2.0
-            && rail_z.abs() < 1.0
-            && self.gap_change_bound(c, f, rail_z) < self.slack
+            && rail_z.abs() < 1.0;
+        if !same {
+            return None;
+        }
+        let (common, e) = self.gap_change(c, f, rail_z)?;
+        let summary = self.held_by + common > 3.0 * e
+            && -self.failed_by + common < -3.0 * e
+            && self.ordered_by > 2.0 * e;
+        summary.then_some((common, e))
     }
-}
 
-/// The extension's and the walk's `lower > dip` (`interval_clear`) on the gaps at k - 1 ..
-/// k + 2, and its slack: how much every finite gap may change before the answer can.
-#[inline]
-fn dip_test(g: [f64; 4]) -> (bool, f64) {
-    let [gm, g0, g1, g2] = g;
-    let (d0, d1) = (gm - 2.0 * g0 + g1, g0 - 2.0 * g1 + g2);
-    let clear = interval_clear(g0, g1, d0, d1);
-    let lower = g0.min(g1);
-    if !lower.is_finite() {
-        // +inf (no sample there can touch) or NaN (neither in reach): fixed by the indices.
-        return (clear, f64::INFINITY);
+    /// Whether the bound alone keeps every test's answer (none recomputed).
+    #[cfg(test)]
+    fn proven(
+        &self,
+        c: &WheelRailContact,
+        span: &(Frame, usize, usize, usize, usize),
+        rail_z: f64,
+    ) -> bool {
+        self.provable(c, span, rail_z).is_some_and(|(common, e)| {
+            self.near[..self.near_count]
+                .iter()
+                .all(|t| t.kept(common, e))
+        })
     }
-    // The dip moves with the second differences (2 E) where both are finite; else it is
-    // the fixed SKIP_GAP.
-    let (dip, moving) = if d0.is_finite() && d1.is_finite() {
-        (0.5 * d0.abs().max(d1.abs()) + DIP_MARGIN, 3.0)
-    } else {
-        (SKIP_GAP, 1.0)
-    };
-    (clear, (lower - dip).abs() / moving)
-}
 
-/// The walk's test of an interval (clear: a node that cannot touch, or `dip_test`).
-#[inline]
-fn walk_test(g: [f64; 4]) -> (bool, f64) {
-    if !(g[1].is_finite() && g[2].is_finite()) {
-        return (true, f64::INFINITY);
-    }
-    dip_test(g)
-}
-
-/// The slack of an order between two gaps (both move: half their difference; fixed where
-/// either is not finite).
-#[inline]
-fn order_slack(a: f64, b: f64) -> f64 {
-    if a.is_finite() && b.is_finite() {
-        0.5 * (a - b).abs()
-    } else {
-        f64::INFINITY
-    }
-}
-
-/// The extension's test (`dip_test` and the gap not falling outwards, g_k >= g_(k+1)).
-#[inline]
-fn stop_test(g: [f64; 4]) -> (bool, f64) {
-    let (clear, s_clear) = dip_test(g);
-    let rising = g[1] >= g[2];
-    let s_order = order_slack(g[1], g[2]);
-    match (clear, rising) {
-        (true, true) => (true, s_clear.min(s_order)),
-        (false, false) => (false, s_clear.max(s_order)),
-        (false, true) => (false, s_clear),
-        (true, false) => (false, s_order),
+    /// Whether a walk at `span` over `rail_z` would make the held walk's tests with the held
+    /// answers: the bound keeps them, or a near test it cannot keep, recomputed, gives its
+    /// held answer (module docs). Counts a recomputation.
+    #[inline]
+    fn holds(
+        &mut self,
+        c: &WheelRailContact,
+        span: &(Frame, usize, usize, usize, usize),
+        rail_z: f64,
+    ) -> bool {
+        let Some((common, e)) = self.provable(c, span, rail_z) else {
+            return false;
+        };
+        let (f, reach_lo, last, _, _) = span;
+        let mut recomputed = false;
+        for t in &self.near[..self.near_count] {
+            if t.kept(common, e) {
+                continue;
+            }
+            let k = t.k as usize;
+            let mut g = [f64::NAN; 4];
+            if k > *reach_lo {
+                c.node_gaps(f, rail_z, k - 1, &mut g);
+            } else {
+                c.node_gaps(f, rail_z, k, &mut g[1..]);
+            }
+            if k + 2 > *last {
+                g[3] = f64::NAN;
+            }
+            if Test::of(t.kind, k, g).answer != t.answer {
+                return false;
+            }
+            recomputed = true;
+        }
+        self.rechecked += u64::from(recomputed);
+        true
     }
 }
 
@@ -527,12 +744,12 @@ mod tests {
         // A random walk of the pose about each loaded wheel, with steps from 1 nm to 10 um
         // (and 1e-9 .. 1e-5 rad) in every coordinate at once and in the rail height: every
         // call's patches with the kept window equal the full walk's to the last bit, and
-        // both paths are taken (the reuse counted).
+        // every path is taken (kept by the bound, kept with near tests recomputed, walked).
         let c = standard().with_normal_model(NormalModel::Strips);
         let mut noise = Noise(0x9e37_79b9_7f4a_7c15);
         let (mut kept, mut full) = (Patches::default(), Patches::default());
         let (mut calls, mut loaded) = (0u64, 0usize);
-        let (mut kept_calls, mut walks) = (0u64, 0u64);
+        let (mut kept_calls, mut rechecked, mut walks) = (0u64, 0u64, 0u64);
         for (side, rest, rail_z0) in loaded_poses(&c) {
             let mut w = StripWindow::new();
             let (mut pose, mut rail_z) = (rest, rail_z0);
@@ -552,13 +769,14 @@ mod tests {
                 calls += 1;
                 loaded += full.count;
             }
-            let (k, n) = w.counts();
+            let (k, r, n) = w.counts();
             assert_eq!(k + n, 400);
             kept_calls += k;
+            rechecked += r;
             walks += n;
         }
         println!(
-            "kept window: {calls} calls, {kept_calls} kept ({:.1} %), {walks} full walks, {loaded} patches",
+            "kept window: {calls} calls, {kept_calls} kept ({:.1} %; {rechecked} with near tests recomputed), {walks} full walks, {loaded} patches",
             100.0 * kept_calls as f64 / calls as f64
         );
         assert!(
@@ -566,51 +784,62 @@ mod tests {
             "{calls} {loaded}"
         );
         assert!(
-            kept_calls > calls / 4 && walks > calls / 10,
-            "{kept_calls} {walks}"
+            kept_calls > calls / 4 && rechecked > calls / 50 && walks > calls / 10,
+            "{kept_calls} {rechecked} {walks}"
         );
     }
 
     #[test]
     fn the_window_is_kept_just_below_its_bound_and_not_above() {
-        // A height change dz alone moves every node gap by dz exactly and the bound is
-        // |dz| (1 + 1e-9) + ROUND_OFF (1 + S): just below the slack the walk is kept, just
-        // above it is not, and the patches are the full walk's on both sides of it.
+        // A height change dz alone is a common shift of every node gap (C = dz, E the
+        // round-off allowance): the bound keeps the walk for dz up to the smallest margin
+        // among the `lower > dip` tests that failed (less 3 E) and down to minus the
+        // smallest among those that held. Just inside, the bound alone proves it; just
+        // outside it does not (the near tests are then recomputed, or the call walks), and
+        // the patches are the full walk's on both sides.
         let c = standard().with_normal_model(NormalModel::Strips);
         let (mut out, mut full) = (Patches::default(), Patches::default());
-        let mut tested = 0;
+        let (mut inside, mut outside) = (0, 0);
         for (side, rest, rail_z) in loaded_poses(&c) {
             let w0 = walked(&c, side, &rest, rail_z);
-            if !w0.held {
+            if !w0.held || w0.ordered_by < 1e-9 {
                 continue;
             }
-            let allowance = ROUND_OFF * (1.0 + w0.rail_slope);
-            if w0.slack < 10.0 * allowance || w0.slack > 1e-3 {
-                continue;
+            let e = ROUND_OFF * (1.0 + w0.rail_slope);
+            let (mut held_by, mut failed_by) = (w0.held_by, w0.failed_by);
+            for t in &w0.near[..w0.near_count] {
+                match t.needed().0 {
+                    Some((true, m)) => held_by = held_by.min(m),
+                    Some((false, m)) => failed_by = failed_by.min(-m),
+                    None => {}
+                }
             }
-            for (factor, keep) in [(0.999, true), (1.001, false)] {
-                for sign in [1.0, -1.0] {
-                    let dz = if keep {
-                        factor * (w0.slack - allowance) / (1.0 + 1e-9)
-                    } else {
-                        factor * w0.slack
-                    };
+            for (limit, sign) in [(failed_by, 1.0), (held_by, -1.0)] {
+                if !(limit > 1e3 * e && limit < 1e-3) {
+                    continue;
+                }
+                for (factor, proven) in [(0.999, true), (1.001, false)] {
+                    let dz = factor * (limit - 3.5 * e);
                     let pose = WheelsetPose {
                         z: rest.z + sign * dz,
                         ..rest
                     };
-                    let mut w = w0.clone();
                     let span = c.strip_span(side, &pose, true).unwrap();
-                    assert_eq!(w.holds(&c, &span, rail_z), keep, "{side:?} {pose:?}");
+                    assert_eq!(w0.proven(&c, &span, rail_z), proven, "{side:?} {pose:?}");
+                    let mut w = w0.clone();
                     c.patches_keeping(side, &pose, rail_z, &mut w, &mut out);
                     c.patches(side, &pose, rail_z, &mut full);
                     assert_eq!(bits(&out), bits(&full), "{side:?} {pose:?}");
-                    assert_eq!(w.counts(), (u64::from(keep), 1 + u64::from(!keep)));
-                    tested += 1;
+                    if proven {
+                        assert_eq!(w.counts(), (1, 0, 1));
+                        inside += 1;
+                    } else {
+                        outside += 1;
+                    }
                 }
             }
         }
-        assert!(tested >= 40, "{tested}");
+        assert!(inside >= 40 && outside >= 40, "{inside} {outside}");
     }
 
     #[test]
@@ -618,12 +847,11 @@ mod tests {
         // Along each coordinate of the pose and the rail height, both ways, the smallest
         // change that changes the full walk's strip ranges (doubling from 1 nm, then 40
         // bisections): there, and at every change tried that changed them, the held walk
-        // must not be kept. A bound made too loose (the slack's factor 3 dropped, the rail
-        // slope's term left out, the yaw terms omitted) keeps some of them and fails here.
-        // The smallest ratio of the bound to the slack at those changes says how tight the
-        // bound is (1 would be exact).
+        // must neither be proven by the bound nor kept with its near tests recomputed. A
+        // bound made too loose (the rail slope's term or the yaw terms left out, the rest
+        // E scaled down) keeps some of them and fails here.
         let c = standard().with_normal_model(NormalModel::Strips);
-        let (mut changes, mut tightest) = (0, f64::INFINITY);
+        let mut changes = 0;
         for (side, rest, rail_z) in loaded_poses(&c) {
             let w0 = walked(&c, side, &rest, rail_z);
             if !w0.held {
@@ -645,17 +873,14 @@ mod tests {
                 let (p, rz) = moved(axis, t);
                 ranges(&walked(&c, side, &p, rz)) != ranges(&w0)
             };
-            let check = |axis: usize, t: f64, tightest: &mut f64| {
+            let check = |axis: usize, t: f64| {
                 let (p, rz) = moved(axis, t);
                 let span = c.strip_span(side, &p, true).unwrap();
+                let mut w = w0.clone();
                 assert!(
-                    !w0.holds(&c, &span, rz),
+                    !w0.proven(&c, &span, rz) && !w.holds(&c, &span, rz),
                     "kept a changed walk: {side:?} axis {axis} by {t:e} from {rest:?}"
                 );
-                if w0.span == [span.1, span.2, span.3, span.4] {
-                    let ratio = w0.gap_change_bound(&c, &span.0, rz) / w0.slack;
-                    *tightest = tightest.min(ratio);
-                }
             };
             for axis in 0..5 {
                 for sign in [1.0, -1.0] {
@@ -667,12 +892,12 @@ mod tests {
                         continue;
                     }
                     let (mut a, mut b) = (0.5 * t, t);
-                    check(axis, sign * b, &mut tightest);
+                    check(axis, sign * b);
                     for _ in 0..40 {
                         let m = 0.5 * (a + b);
                         if differs(axis, sign * m) {
                             b = m;
-                            check(axis, sign * b, &mut tightest);
+                            check(axis, sign * b);
                         } else {
                             a = m;
                         }
@@ -681,7 +906,7 @@ mod tests {
                 }
             }
         }
-        println!("{changes} smallest changes found; tightest bound / slack there {tightest:.3}");
-        assert!(changes >= 100 && tightest >= 1.0, "{changes} {tightest}");
+        println!("{changes} smallest changes found");
+        assert!(changes >= 100, "{changes}");
     }
 }
