@@ -141,7 +141,7 @@ impl Lanes {
     /// A bound on |d(height_linear)/du| over [u - `NEAR_CELLS` du, u + `NEAR_CELLS` du] (the
     /// linear rail is continuous, `NO_RAIL` outside the table: there the nearest interval's
     /// entry, which covers every interval in reach); +inf for a NaN u or no table.
-    #[inline]
+    #[inline(always)]
     pub(super) fn slope_near(&self, u: f64) -> f64 {
         let x = (u - self.u0) * self.inv_du;
         let n = self.slope_near.len();
@@ -257,6 +257,55 @@ impl WheelRailContact {
         for (j, o) in out.iter_mut().enumerate().take(LANES) {
             let gap = z[j] - l.height_linear(u[j]) - rail_z;
             *o = if ok[j] { gap } else { f64::INFINITY };
+        }
+    }
+
+    /// [`WheelRailContact::node_gaps`] (the same bits) with, per sample, a bound on the
+    /// linear rail's |slope| within `NEAR_CELLS` rail intervals of its envelope point
+    /// ([`Lanes::slope_near`] at the same u; the strip window's).
+    #[inline(always)]
+    pub(super) fn node_gaps_near(
+        &self,
+        f: &Frame,
+        rail_z: f64,
+        from: usize,
+        out: &mut [f64],
+        near: &mut [f64],
+    ) {
+        let l = &self.lanes;
+        let (eta, r, dr) = (
+            block(&l.eta, from),
+            block(&l.radius, from),
+            block(&l.radius_slope, from),
+        );
+        let (u, z) = crate::simd::dispatch(
+            #[inline(always)]
+            || envelope_block(f, eta, r, dr),
+        );
+        let ok = block(&l.contactable, from);
+        for (j, (o, s)) in out.iter_mut().zip(near.iter_mut()).enumerate().take(LANES) {
+            let gap = z[j] - l.height_linear(u[j]) - rail_z;
+            *o = if ok[j] { gap } else { f64::INFINITY };
+            *s = l.slope_near(u[j]);
+        }
+    }
+
+    /// [`WheelRailContact::node_gaps_near`] over any length, block by block.
+    #[inline]
+    pub(super) fn node_gaps_near_all(
+        &self,
+        f: &Frame,
+        rail_z: f64,
+        from: usize,
+        out: &mut [f64],
+        near: &mut [f64],
+    ) {
+        for (k, (o, s)) in out
+            .chunks_mut(LANES)
+            .zip(near.chunks_mut(LANES))
+            .enumerate()
+        {
+            self.node_gaps_near(f, rail_z, from + k * LANES, o, s);
         }
     }
 

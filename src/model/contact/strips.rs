@@ -256,16 +256,20 @@ fn interval_clear(g0: f64, g1: f64, d0: f64, d1: f64) -> bool {
 /// [`WheelRailContact::strip_patches`] tests it (a non-finite node gap, or
 /// [`interval_clear`] with the sampled second differences), and whether the window's start
 /// stops extending there (`extend_start`'s test: [`interval_clear`] alone, with the gap not
-/// falling outwards), from the gaps of samples k - 1 .. k + `LANES` + 2. Called through
+/// falling outwards), and the walk test's margin and its nodes' rail slope bound (the strip
+/// window's, `strips/window.rs`), from the gaps and slope bounds of samples k - 1 ..
+/// k + `LANES` + 2. Called through
 /// `simd::dispatch`; written without branches (the short-circuits, `is_finite` and
 /// `f64::max` kept it scalar), each lane the same answers as `interval_clear`: where both
 /// second differences are finite their larger magnitude is `max`'s, and the smaller gap is
 /// `min`'s (NaN taken as missing).
 #[inline(always)]
-fn clear_block(g: &[f64; GAP_PAD]) -> ([bool; batch::LANES], [bool; batch::LANES]) {
+fn clear_block(g: &[f64; GAP_PAD], near: &[f64; GAP_PAD]) -> ClearBlock {
     let finite = |x: f64| x.abs() < f64::INFINITY;
     let mut clear = [false; batch::LANES];
     let mut stop = [false; batch::LANES];
+    let mut margin = [0.0; batch::LANES];
+    let mut slope = [0.0; batch::LANES];
     for j in 0..batch::LANES {
         let (gm, g0, g1, g2) = (g[j], g[j + 1], g[j + 2], g[j + 3]);
         let (d0, d1) = (gm - 2.0 * g0 + g1, g0 - 2.0 * g1 + g2);
@@ -278,11 +282,25 @@ fn clear_block(g: &[f64; GAP_PAD]) -> ([bool; batch::LANES], [bool; batch::LANES
         };
         let lower = if (g0 < g1) | g1.is_nan() { g0 } else { g1 };
         let clear_of_dip = lower > dip;
-        clear[j] = !(finite(g0) & finite(g1)) | clear_of_dip;
+        let both = finite(g0) & finite(g1);
+        clear[j] = !both | clear_of_dip;
         stop[j] = clear_of_dip & (g0 >= g1);
+        margin[j] = if both { lower - dip } else { f64::INFINITY };
+        let (s0, s1) = (near[j].max(near[j + 1]), near[j + 2].max(near[j + 3]));
+        slope[j] = s0.max(s1);
     }
-    (clear, stop)
+    (clear, stop, margin, slope)
 }
+
+/// [`clear_block`]'s answers: the walk's test, the extension's, the walk test's margin
+/// lower - dip (+inf where a gap is not finite: clear whatever the pose), m, and the largest
+/// rail slope bound near its four nodes.
+type ClearBlock = (
+    [bool; batch::LANES],
+    [bool; batch::LANES],
+    [f64; batch::LANES],
+    [f64; batch::LANES],
+);
 
 /// Node gaps evaluated at a time when the walk leaves the held ones.
 const GAP_REFILL: usize = 8;
@@ -304,8 +322,11 @@ const GAP_BELOW: usize = 8;
 /// them, and held while the walk goes on: the same values as sample by sample, each
 /// evaluated once. With them, whether each interval of the first held range is clear
 /// ([`interval_clear`] as the walk applies it), computed for all of them at once
-/// ([`clear_block`], vectorised): the walk then reads a flag per interval.
-struct GapCache {
+/// ([`clear_block`], vectorised): the walk then reads a flag per interval. A strip window
+/// (`window.rs`) keeps one between calls, so that its arrays are not cleared per call:
+/// [`GapCache::fill`] sets every range it is read by.
+#[derive(Debug, Clone)]
+pub(super) struct GapCache {
     /// Wheel sample index of `g[0]`.
     origin: usize,
     /// The samples `lo .. hi` are held, at `g[lo - origin ..]`.
@@ -316,6 +337,12 @@ struct GapCache {
     flag_hi: usize,
     /// `GAP_PAD` values after the capacity, so that every block of flags reads whole arrays.
     g: [f64; GAP_CAPACITY + GAP_PAD],
+    /// Per held sample, a bound on the linear rail's |slope| near its envelope point
+    /// (`node_gaps_near`), and per flagged interval the walk test's margin (`clear_block`):
+    /// for the strip window.
+    near: [f64; GAP_CAPACITY + GAP_PAD],
+    margin: [f64; GAP_CAPACITY + GAP_PAD],
+    slope: [f64; GAP_CAPACITY + GAP_PAD],
     clear: [bool; GAP_CAPACITY + GAP_PAD],
     stop: [bool; GAP_CAPACITY + GAP_PAD],
 }
@@ -327,7 +354,7 @@ impl GapCache {
     /// An empty cache, to be filled where it lives ([`GapCache::fill`]: built and returned
     /// by one function, its 1.8 kB came back through a `memcpy`).
     #[inline(always)]
-    fn empty() -> GapCache {
+    pub(super) fn empty() -> GapCache {
         GapCache {
             origin: 0,
             lo: 0,
@@ -335,6 +362,9 @@ impl GapCache {
             flag_lo: 0,
             flag_hi: 0,
             g: [0.0; GAP_CAPACITY + GAP_PAD],
+            near: [0.0; GAP_CAPACITY + GAP_PAD],
+            margin: [0.0; GAP_CAPACITY + GAP_PAD],
+            slope: [0.0; GAP_CAPACITY + GAP_PAD],
             clear: [false; GAP_CAPACITY + GAP_PAD],
             stop: [false; GAP_CAPACITY + GAP_PAD],
         }
@@ -360,19 +390,28 @@ impl GapCache {
             .max(from);
         (self.origin, self.lo, self.hi, self.flag_lo, self.flag_hi) = (origin, from, to, 0, 0);
         let cache = self;
-        c.node_gaps_all(f, rail_z, from, &mut cache.g[from - origin..to - origin]);
+        c.node_gaps_near_all(
+            f,
+            rail_z,
+            from,
+            &mut cache.g[from - origin..to - origin],
+            &mut cache.near[from - origin..to - origin],
+        );
         let (k_lo, k_hi) = (from + 1, to.saturating_sub(2).min(last.saturating_sub(1)));
         if k_lo < k_hi {
             let mut k = k_lo;
             while k < k_hi {
                 let at = k - origin;
                 let g = batch::block_of::<{ GAP_PAD }>(&cache.g, at - 1);
-                let (clear, stop) = crate::simd::dispatch(
+                let near = batch::block_of::<{ GAP_PAD }>(&cache.near, at - 1);
+                let (clear, stop, margin, slope) = crate::simd::dispatch(
                     #[inline(always)]
-                    || clear_block(g),
+                    || clear_block(g, near),
                 );
                 cache.clear[at..at + batch::LANES].copy_from_slice(&clear);
                 cache.stop[at..at + batch::LANES].copy_from_slice(&stop);
+                cache.margin[at..at + batch::LANES].copy_from_slice(&margin);
+                cache.slope[at..at + batch::LANES].copy_from_slice(&slope);
                 k += batch::LANES;
             }
             (cache.flag_lo, cache.flag_hi) = (k_lo, k_hi);
@@ -387,6 +426,29 @@ impl GapCache {
         } else {
             None
         }
+    }
+
+    /// The walk test's margin at interval k and its nodes' rail slope bound
+    /// (`clear_block`), if its flag is held.
+    #[inline(always)]
+    fn margin_of(&self, k: usize) -> Option<(f64, f64)> {
+        if k >= self.flag_lo && k < self.flag_hi {
+            Some((self.margin[k - self.origin], self.slope[k - self.origin]))
+        } else {
+            None
+        }
+    }
+
+    /// The rail slope bound near sample `i`'s envelope point (`node_gaps_near`): held, or
+    /// evaluated for it alone.
+    #[inline(always)]
+    fn near_of(&self, c: &WheelRailContact, f: &Frame, rail_z: f64, i: usize) -> f64 {
+        if i >= self.lo && i < self.hi {
+            return self.near[i - self.origin];
+        }
+        let (mut g, mut near) = ([0.0], [0.0]);
+        c.node_gaps_near(f, rail_z, i, &mut g, &mut near);
+        near[0]
     }
 
     /// Whether the window's start stops extending at interval k, if its flag is held.
@@ -417,18 +479,27 @@ impl GapCache {
         let (o, n) = (self.origin, c.wheel.radius.len());
         if i < self.lo && i >= o {
             let from = i.saturating_sub(GAP_REFILL - 1).max(o);
-            c.node_gaps_all(f, rail_z, from, &mut self.g[from - o..self.lo - o]);
+            let (g, near) = (
+                &mut self.g[from - o..self.lo - o],
+                &mut self.near[from - o..self.lo - o],
+            );
+            c.node_gaps_near_all(f, rail_z, from, g, near);
             self.lo = from;
         } else if i >= self.hi && i < (o + GAP_CAPACITY).min(n) {
             let to = (i + GAP_REFILL).min(o + GAP_CAPACITY).min(n);
-            c.node_gaps_all(f, rail_z, self.hi, &mut self.g[self.hi - o..to - o]);
+            let (g, near) = (
+                &mut self.g[self.hi - o..to - o],
+                &mut self.near[self.hi - o..to - o],
+            );
+            c.node_gaps_near_all(f, rail_z, self.hi, g, near);
             self.hi = to;
         } else if i >= self.hi && i < n {
             // Beyond the capacity upwards (a window over the rail head's whole reach, walked
             // upwards from here on): a new held range from `i` on.
             let o = i.saturating_sub(GAP_BELOW);
             let to = (i + GAP_REFILL).min(n);
-            c.node_gaps_all(f, rail_z, i, &mut self.g[i - o..to - o]);
+            let (g, near) = (&mut self.g[i - o..to - o], &mut self.near[i - o..to - o]);
+            c.node_gaps_near_all(f, rail_z, i, g, near);
             (self.origin, self.lo, self.hi) = (o, i, to);
             (self.flag_lo, self.flag_hi) = (0, 0);
             return self.g[i - o];
@@ -561,7 +632,8 @@ impl WheelRailContact {
         let Some(span) = self.strip_span(side, pose, narrow) else {
             return;
         };
-        self.strip_walk(span, rail_z, narrow, None, out);
+        let mut cache = GapCache::empty();
+        self.strip_walk(span, rail_z, narrow, None, &mut cache, out);
     }
 
     /// [`Self::strip_patches`] from the span on: the walk over the intervals and the strips
@@ -570,12 +642,13 @@ impl WheelRailContact {
     /// the walk made), so that a later call can prove it would find the same; without it
     /// (inlined with `None`), nothing is recorded.
     #[inline(always)]
-    pub(super) fn strip_walk(
+    fn strip_walk(
         &self,
         (f, reach_lo, last, mut lo, hi): (Frame, usize, usize, usize, usize),
         rail_z: f64,
         narrow: bool,
-        mut keep: Option<&mut window::StripWindow>,
+        mut keep: Option<&mut window::WalkRecord>,
+        cache: &mut GapCache,
         out: &mut Patches,
     ) {
         let window_lo = lo;
@@ -583,7 +656,6 @@ impl WheelRailContact {
             w.begin();
         }
         let from = lo.saturating_sub(GAP_EXTEND).max(reach_lo);
-        let mut cache = GapCache::empty();
         cache.fill(self, &f, rail_z, from, hi + 2, last);
         if narrow {
             // `extend_start` over interval k = lo - 1: its held flag, else one at a time
@@ -684,7 +756,7 @@ impl WheelRailContact {
             // The walk's tests k in [lo, walk_end): it stopped at k (a break) or ran to `last`.
             let walk_end = if k < last { k + 1 } else { last };
             let span = (f, reach_lo, last, window_lo, hi);
-            w.finish(self, span, rail_z, &mut cache, lo, walk_end);
+            w.finish(self, span, rail_z, cache, lo, walk_end);
         }
         self.patches_from_runs(&f, &mut runs, out);
     }
@@ -1030,13 +1102,14 @@ mod tests {
             for (i, x) in g.iter_mut().enumerate() {
                 *x = values[(seed / n.pow((i % 3) as u32) + 7 * i + seed * i) % n];
             }
-            let (flags, stops) = crate::simd::dispatch(
+            let near: [f64; GAP_PAD] = core::array::from_fn(|i| ((seed + 3 * i) % 7) as f64 * 0.3);
+            let (flags, stops, margins, slopes) = crate::simd::dispatch(
                 #[inline(always)]
-                || clear_block(&g),
+                || clear_block(&g, &near),
             );
-            let (base, base_stops) = crate::simd::baseline(
+            let (base, base_stops, base_margins, base_slopes) = crate::simd::baseline(
                 #[inline(always)]
-                || clear_block(&g),
+                || clear_block(&g, &near),
             );
             for j in 0..batch::LANES {
                 let (gm, g0, g1, g2) = (g[j], g[j + 1], g[j + 2], g[j + 3]);
@@ -1047,6 +1120,24 @@ mod tests {
                 let at = format!("{gm:e} {g0:e} {g1:e} {g2:e}");
                 assert_eq!((flags[j], stops[j]), (walk, stop), "{at}");
                 assert_eq!((base[j], base_stops[j]), (walk, stop), "{at}");
+                // The margin: lower - dip where both gaps are finite (its sign the walk's
+                // answer), +inf where the interval is clear whatever the pose.
+                let margin = if g0.is_finite() && g1.is_finite() {
+                    let dip = if d0.is_finite() && d1.is_finite() {
+                        0.5 * d0.abs().max(d1.abs()) + DIP_MARGIN
+                    } else {
+                        SKIP_GAP
+                    };
+                    g0.min(g1) - dip
+                } else {
+                    f64::INFINITY
+                };
+                let slope = near[j..j + 4].iter().fold(0.0f64, |s, &x| s.max(x));
+                assert_eq!((slopes[j], base_slopes[j]), (slope, slope));
+                for m in [margins[j], base_margins[j]] {
+                    assert_eq!(m.to_bits(), margin.to_bits(), "{at}");
+                    assert_eq!(m > 0.0, walk, "{at}");
+                }
                 clear_seen[usize::from(walk)] = true;
                 stop_seen[usize::from(stop)] = true;
                 compared += 1;

@@ -71,8 +71,9 @@
 //! shift and the lateral irregularity move y_w (the pose the search sees), the vertical ones
 //! `rail_z`. Round-off: every float of this chain is below a few metres, so a gap is
 //! computed to about 1e-14 (1 + S) m and a test's sums to 1e-14 m; `ROUND_OFF` (1 + S)
-//! in E covers both poses' with a factor of 100 (a test reading a gap beyond `GAP_LIMIT` is
-//! never kept), and 1e-9 of C's terms its own rounding.
+//! in E covers both poses' with a factor of 100 (the walk's and the new pose's floats are
+//! checked to be moderate: |y_w| < 1 m, |Z| < 2 m, |rail_z| < 1 m, so every gap is below
+//! about 6 m), and 1e-9 of C's terms its own rounding.
 //!
 //! The window is kept when the span (the reach, the range table's window) is the same
 //! indices and every test keeps its answer; the reference stays the walk's pose (a kept call
@@ -83,7 +84,7 @@
 //! same).
 
 use super::{interval_clear, GapCache, Run, Runs, DIP_MARGIN, MAX_RUNS, SKIP_GAP};
-use crate::model::contact::batch::{self, NEAR_CELLS};
+use crate::model::contact::batch::NEAR_CELLS;
 use crate::model::contact::{Frame, Patches, WheelRailContact, WheelsetPose};
 use crate::model::profile::Side;
 
@@ -99,13 +100,6 @@ const NEAR_SLACK: f64 = 2e-6;
 /// Round-off allowance per unit of (1 + S), m (see the module docs: about 100x what a gap
 /// and a test's sums can differ by through rounding alone).
 const ROUND_OFF: f64 = 1e-12;
-
-/// Most nodes the tests of a kept walk read (a longer walk is not kept).
-const TEST_NODES: usize = 160;
-
-/// A test reading a finite gap beyond this is not kept, m (the round-off allowance assumes
-/// gaps of a few metres at most; a wheel off its rail reads `NO_RAIL` gaps of about 1 m).
-const GAP_LIMIT: f64 = 4.0;
 
 /// One range of strips the walk evaluated, and whether the walk closed the open run after it.
 #[derive(Debug, Clone, Copy, Default)]
@@ -252,42 +246,39 @@ impl Test {
     }
 }
 
-/// What one wheel's last full strip walk found, to prove a later call would find the same
-/// (module docs). One per wheel, held by the caller (the wagon); not part of any state.
-#[derive(Debug, Clone)]
-pub struct StripWindow {
-    /// Whether a walk is held that a later call may keep.
-    held: bool,
-    /// The walk's frame and rail height.
-    frame: Frame,
-    rail_z: f64,
-    /// The walk's span: first sample in reach, last, the range table's window [lo, hi).
-    span: [usize; 4],
-    segments: [Segment; MAX_SEGMENTS],
-    count: usize,
-    /// More ranges than `MAX_SEGMENTS`: not kept.
-    overflow: bool,
-    /// The tests far from their edge: the smallest m of the `lower > dip` parts that held,
-    /// the smallest -m of those that failed, the smallest |D| of the orders, m.
+/// Upper ends of the rail slope classes of the summarised tests (a test's class: the
+/// largest slope bound S near its nodes): each class is bounded with its own S, so that a
+/// window reaching the gauge corner (S up to 20 and more) does not widen its tread tests'.
+const SLOPE_CLASSES: [f64; 4] = [0.25, 1.0, 4.0, f64::INFINITY];
+
+/// The summary of the tests of one slope class far from their edge.
+#[derive(Debug, Clone, Copy)]
+struct Far {
+    /// The smallest m of the `lower > dip` parts that held, the smallest -m of those that
+    /// failed, the smallest |D| of the orders, m.
     held_by: f64,
     failed_by: f64,
     ordered_by: f64,
-    /// The tests near their edge, one by one.
-    near: [Test; MAX_NEAR],
-    near_count: usize,
-    /// The tests' nodes: axle coordinate range, radius range, largest |dr/ds|, and the
-    /// largest |slope| of the linear rail near their u at the walk.
-    eta_lo: f64,
-    eta_hi: f64,
-    r_min: f64,
-    r_max: f64,
-    dr_max: f64,
-    rail_slope: f64,
-    /// Calls that kept the walk (of them, with tests recomputed), and full walks (cost
-    /// counters).
-    kept: u64,
-    rechecked: u64,
-    walked: u64,
+    /// The largest S among them (0: none).
+    slope: f64,
+}
+
+impl Far {
+    const NONE: Far = Far {
+        held_by: f64::INFINITY,
+        failed_by: f64::INFINITY,
+        ordered_by: f64::INFINITY,
+        slope: 0.0,
+    };
+}
+
+/// One wheel's strip window (module docs): what its last full walk found, and that walk's
+/// gap cache, kept so that its arrays are not cleared per call. One per wheel, held by the
+/// caller (the wagon); not part of any state.
+#[derive(Debug, Clone)]
+pub struct StripWindow {
+    walk: WalkRecord,
+    cache: GapCache,
 }
 
 impl Default for StripWindow {
@@ -300,6 +291,59 @@ impl StripWindow {
     /// Nothing held: the first call walks.
     pub fn new() -> StripWindow {
         StripWindow {
+            walk: WalkRecord::new(),
+            cache: GapCache::empty(),
+        }
+    }
+
+    /// Drops the held walk (the next call walks in full); the counters stay.
+    pub fn forget(&mut self) {
+        self.walk.held = false;
+    }
+
+    /// (calls that kept the held walk, of them with a test recomputed, full walks) since
+    /// this window was made.
+    pub fn counts(&self) -> (u64, u64, u64) {
+        (self.walk.kept, self.walk.rechecked, self.walk.walked)
+    }
+}
+
+/// What one wheel's last full strip walk found, to prove a later call would find the same.
+#[derive(Debug, Clone)]
+pub(super) struct WalkRecord {
+    /// Whether a walk is held that a later call may keep.
+    held: bool,
+    /// The walk's frame and rail height.
+    frame: Frame,
+    rail_z: f64,
+    /// The walk's span: first sample in reach, last, the range table's window [lo, hi).
+    span: [usize; 4],
+    segments: [Segment; MAX_SEGMENTS],
+    count: usize,
+    /// More ranges than `MAX_SEGMENTS`: not kept.
+    overflow: bool,
+    /// The tests far from their edge, per slope class.
+    far: [Far; SLOPE_CLASSES.len()],
+    /// The tests near their edge, one by one, with their S.
+    near: [(Test, f64); MAX_NEAR],
+    near_count: usize,
+    /// The tests' nodes: axle coordinate range, radius range, largest |dr/ds|.
+    eta_lo: f64,
+    eta_hi: f64,
+    r_min: f64,
+    r_max: f64,
+    dr_max: f64,
+    /// Calls that kept the walk (of them, with tests recomputed), and full walks (cost
+    /// counters).
+    kept: u64,
+    rechecked: u64,
+    walked: u64,
+}
+
+impl WalkRecord {
+    /// Nothing held.
+    fn new() -> WalkRecord {
+        WalkRecord {
             held: false,
             frame: Frame {
                 sign: 1.0,
@@ -316,32 +360,18 @@ impl StripWindow {
             segments: [Segment::default(); MAX_SEGMENTS],
             count: 0,
             overflow: false,
-            held_by: 0.0,
-            failed_by: 0.0,
-            ordered_by: 0.0,
-            near: [Test::default(); MAX_NEAR],
+            far: [Far::NONE; SLOPE_CLASSES.len()],
+            near: [(Test::default(), 0.0); MAX_NEAR],
             near_count: 0,
             eta_lo: 0.0,
             eta_hi: 0.0,
             r_min: 0.0,
             r_max: 0.0,
             dr_max: 0.0,
-            rail_slope: 0.0,
             kept: 0,
             rechecked: 0,
             walked: 0,
         }
-    }
-
-    /// Drops the held walk (the next call walks in full); the counters stay.
-    pub fn forget(&mut self) {
-        self.held = false;
-    }
-
-    /// (calls that kept the held walk, of them with a test recomputed, full walks) since
-    /// this window was made.
-    pub fn counts(&self) -> (u64, u64, u64) {
-        (self.kept, self.rechecked, self.walked)
     }
 
     /// A walk begins: nothing held until it finishes.
@@ -373,29 +403,42 @@ impl StripWindow {
         }
     }
 
-    /// One test of the walk: held one by one if near its edge and there is room, else
-    /// summarised.
+    /// The summary class of a test whose nodes' slope bound is `slope`.
+    #[inline(always)]
+    fn far_of(&mut self, slope: f64) -> &mut Far {
+        let class = SLOPE_CLASSES
+            .iter()
+            .position(|&top| slope <= top)
+            .unwrap_or(SLOPE_CLASSES.len() - 1);
+        let far = &mut self.far[class];
+        far.slope = far.slope.max(slope);
+        far
+    }
+
+    /// One test of the walk with its nodes' slope bound: held one by one if near its edge
+    /// and there is room, else summarised in its class.
     #[inline]
-    fn add(&mut self, t: Test) {
+    fn add(&mut self, t: Test, slope: f64) {
         if t.slack() < NEAR_SLACK && self.near_count < MAX_NEAR {
-            self.near[self.near_count] = t;
+            self.near[self.near_count] = (t, slope);
             self.near_count += 1;
             return;
         }
         let (d, o) = t.needed();
+        let far = self.far_of(slope);
         match d {
-            Some((true, m)) => self.held_by = self.held_by.min(m),
-            Some((false, m)) => self.failed_by = self.failed_by.min(-m),
+            Some((true, m)) => far.held_by = far.held_by.min(m),
+            Some((false, m)) => far.failed_by = far.failed_by.min(-m),
             None => {}
         }
         if let Some((_, x)) = o {
-            self.ordered_by = self.ordered_by.min(x.abs());
+            far.ordered_by = far.ordered_by.min(x.abs());
         }
     }
 
     /// The walk has ended: its tests (the extension's from `window_lo` - 1 down to `lo` - 1,
-    /// where it stopped, or to the reach; the walk's at k in [`lo`, `walk_end`)) and its
-    /// nodes' ranges, recomputed from the walk's gaps.
+    /// where it stopped, or to the reach; the walk's at k in [`lo`, `walk_end`)) from the
+    /// walk's gaps and margins (the cache's), and its nodes' ranges.
     #[allow(clippy::too_many_arguments)]
     pub(super) fn finish(
         &mut self,
@@ -407,107 +450,105 @@ impl StripWindow {
         walk_end: usize,
     ) {
         self.walked += 1;
-        (self.held_by, self.failed_by, self.ordered_by) =
-            (f64::INFINITY, f64::INFINITY, f64::INFINITY);
+        self.far = [Far::NONE; SLOPE_CLASSES.len()];
         self.near_count = 0;
+        // Interval k's four gaps (k - 1 .. k + 2, NaN outside the reach, as the walk reads
+        // them), and the largest slope bound near the nodes in reach (+inf: not held).
+        let four = |cache: &mut GapCache, k: usize| -> [f64; 4] {
+            let mut g = [f64::NAN; 4];
+            if k > reach_lo {
+                g[0] = cache.get(c, &f, rail_z, k - 1);
+            }
+            g[1] = cache.get(c, &f, rail_z, k);
+            g[2] = cache.get(c, &f, rail_z, k + 1);
+            if k + 2 <= last {
+                g[3] = cache.get(c, &f, rail_z, k + 2);
+            }
+            g
+        };
+        let slope = |cache: &GapCache, k: usize| -> f64 {
+            let (a, b) = (k.saturating_sub(1).max(reach_lo), (k + 2).min(last));
+            (a..=b).fold(0.0f64, |s, i| s.max(cache.near_of(c, &f, rail_z, i)))
+        };
+        let mut consistent = true;
         let ext_lo = if lo > reach_lo { lo - 1 } else { reach_lo };
-        // The nodes the tests read (k - 1 .. k + 2 of each), within the reach, and their
-        // gaps as the walk read them (held by the cache).
+        for k in ext_lo..window_lo {
+            let t = Test::of(Kind::Stop, k, four(cache, k));
+            consistent &= t.answer == (lo > reach_lo && k + 1 == lo);
+            self.add(t, slope(cache, k));
+        }
+        for k in lo..walk_end {
+            // The walk's test (`Test::of`'s, summarised here from its margin unless near
+            // its edge: most are far, deep in contact or well clear).
+            let (m, s) = match cache.margin_of(k) {
+                Some(held) => held,
+                None => {
+                    let g = four(cache, k);
+                    if g[1].is_finite() && g[2].is_finite() {
+                        (dip_margin(g), slope(cache, k))
+                    } else {
+                        (f64::INFINITY, 0.0)
+                    }
+                }
+            };
+            let clear = m > 0.0;
+            if m.abs() < 3.0 * NEAR_SLACK {
+                self.add(Test::of(Kind::Walk, k, four(cache, k)), s);
+            } else if m < f64::INFINITY {
+                let far = self.far_of(s);
+                if clear {
+                    far.held_by = far.held_by.min(m);
+                } else {
+                    far.failed_by = far.failed_by.min(-m);
+                }
+            }
+            if clear && k + 1 >= hi {
+                let t = Test::of(Kind::Falling, k, four(cache, k));
+                consistent &= t.answer || k + 1 == walk_end;
+                self.add(t, slope(cache, k));
+            }
+        }
+        // The nodes the tests read: their axle coordinates (increasing with the index),
+        // radii and slopes.
         let (n_lo, n_hi) = (
             ext_lo.min(lo).saturating_sub(1).max(reach_lo),
             (window_lo.max(walk_end) + 1).min(last),
         );
-        if n_hi >= n_lo + TEST_NODES {
-            self.held = false;
-            return;
-        }
-        // Node i at gaps[i + 1 - n_lo], NaN around them (read only outside the reach).
-        let mut gaps = [f64::NAN; TEST_NODES + 4];
-        let mut wild = false;
-        for (i, g) in (n_lo..=n_hi).zip(gaps[1..].iter_mut()) {
-            *g = cache.get(c, &f, rail_z, i);
-            wild |= g.abs() >= GAP_LIMIT && g.is_finite();
-        }
-        // Interval k's four gaps (k - 1 .. k + 2, NaN outside the reach, as the walk reads them).
-        let four = |k: usize| -> [f64; 4] {
-            let b = k - n_lo;
-            [gaps[b], gaps[b + 1], gaps[b + 2], gaps[b + 3]]
-        };
-        let mut consistent = true;
-        for k in ext_lo..window_lo {
-            let t = Test::of(Kind::Stop, k, four(k));
-            consistent &= t.answer == (lo > reach_lo && k + 1 == lo);
-            self.add(t);
-        }
-        for k in lo..walk_end {
-            let g = four(k);
-            // The walk's test (`Test::of`'s, summarised here unless near its edge: most are
-            // far, deep in contact or well clear).
-            let clear = if g[1].is_finite() && g[2].is_finite() {
-                let m = dip_margin(g);
-                let clear = m > 0.0;
-                if m.abs() < 3.0 * NEAR_SLACK {
-                    self.add(Test::of(Kind::Walk, k, g));
-                } else if clear {
-                    self.held_by = self.held_by.min(m);
-                } else {
-                    self.failed_by = self.failed_by.min(-m);
-                }
-                clear
-            } else {
-                true
-            };
-            if clear && k + 1 >= hi {
-                let t = Test::of(Kind::Falling, k, g);
-                consistent &= t.answer || k + 1 == walk_end;
-                self.add(t);
-            }
-        }
         let l = &c.lanes;
-        let (mut eta_lo, mut eta_hi) = (f64::INFINITY, f64::NEG_INFINITY);
+        let (eta_lo, eta_hi) = if n_lo <= n_hi {
+            (l.eta[n_lo], l.eta[n_hi])
+        } else {
+            (0.0, 0.0)
+        };
         let (mut r_min, mut r_max, mut dr_max) = (f64::INFINITY, 0.0f64, 0.0f64);
-        let mut rail_slope = 0.0f64;
-        let mut i = n_lo;
-        while i <= n_hi {
-            let (eta, r, dr) = (
-                batch::block(&l.eta, i),
-                batch::block(&l.radius, i),
-                batch::block(&l.radius_slope, i),
-            );
-            let (u, _) = crate::simd::dispatch(
-                #[inline(always)]
-                || batch::envelope_block(&f, eta, r, dr),
-            );
-            for j in 0..batch::LANES.min(n_hi + 1 - i) {
-                eta_lo = eta_lo.min(eta[j]);
-                eta_hi = eta_hi.max(eta[j]);
-                r_min = r_min.min(r[j]);
-                r_max = r_max.max(r[j]);
-                dr_max = dr_max.max(dr[j].abs());
-                rail_slope = rail_slope.max(l.slope_near(u[j]));
-            }
-            i += batch::LANES;
+        for i in n_lo..=n_hi {
+            r_min = r_min.min(l.radius[i]);
+            r_max = r_max.max(l.radius[i]);
+            dr_max = dr_max.max(l.radius_slope[i].abs());
         }
         if n_lo > n_hi {
-            (eta_lo, eta_hi, r_min) = (0.0, 0.0, 0.0);
+            r_min = 0.0;
         }
-        let finite = [eta_lo, eta_hi, r_min, r_max, dr_max, rail_slope]
+        // (The round-off allowance assumes the walk's floats below a few metres too.)
+        let moderate = f.yw.abs() < 1.0 && f.z.abs() < 2.0 && rail_z.abs() < 1.0;
+        let finite = [eta_lo, eta_hi, r_min, r_max, dr_max]
             .iter()
             .all(|x| x.is_finite());
-        self.held = consistent && !wild && !self.overflow && finite;
+        self.held = consistent && moderate && !self.overflow && finite;
         self.frame = f;
         self.rail_z = rail_z;
         self.span = [reach_lo, last, window_lo, hi];
         (self.eta_lo, self.eta_hi) = (eta_lo, eta_hi);
         (self.r_min, self.r_max, self.dr_max) = (r_min, r_max, dr_max);
-        self.rail_slope = rail_slope;
     }
 
     /// The node gaps' change at frame `f` over `rail_z` against the held walk's: its common
-    /// part C and a bound E on the rest, round-off included (module docs); `None` where it
-    /// cannot be bounded.
+    /// part C, the rest's bound E less the rail's term, and the bound B on the envelope
+    /// points' lateral motion, so that E = (that + S B) (1 + 1e-9) + `ROUND_OFF` (1 + S)
+    /// for a test with slope bound S (module docs); `None` where B reaches beyond
+    /// `NEAR_CELLS` rail intervals.
     #[inline]
-    fn gap_change(&self, c: &WheelRailContact, f: &Frame, rail_z: f64) -> Option<(f64, f64)> {
+    fn gap_change(&self, c: &WheelRailContact, f: &Frame, rail_z: f64) -> Option<[f64; 3]> {
         let o = &self.frame;
         let (dyw, dsf, dcf) = (f.yw - o.yw, f.sf - o.sf, f.cf - o.cf);
         let (dsps, dcps, dtps) = (f.sps - o.sps, f.cps - o.cps, f.tps - o.tps);
@@ -548,23 +589,25 @@ impl StripWindow {
             + w_z * dcf.abs()
             + o.sf.abs() * dq_u
             + o.cf.abs() * dq_z
-            + self.rail_slope * lateral
             + 1e-9 * (c_z.abs() + c_sf.abs() + c_cf.abs());
-        Some((
-            common,
-            rest * (1.0 + 1e-9) + ROUND_OFF * (1.0 + self.rail_slope),
-        ))
+        Some([common, rest, lateral])
     }
 
-    /// Whether the span is the held walk's and the bound keeps every test's answer (without
-    /// recomputing any).
+    /// E for a test with slope bound `slope` (see [`Self::gap_change`]).
+    #[inline(always)]
+    fn rest_bound([_, rest, lateral]: [f64; 3], slope: f64) -> f64 {
+        (rest + slope * lateral) * (1.0 + 1e-9) + ROUND_OFF * (1.0 + slope)
+    }
+
+    /// The gaps' change if the span is the held walk's and the bound keeps every summarised
+    /// test's answer (the near ones are left to [`Self::holds`]).
     #[inline]
     fn provable(
         &self,
         c: &WheelRailContact,
         span: &(Frame, usize, usize, usize, usize),
         rail_z: f64,
-    ) -> Option<(f64, f64)> {
+    ) -> Option<[f64; 3]> {
         let (f, reach_lo, last, lo, hi) = span;
         let same = self.held
             && self.span == [*reach_lo, *last, *lo, *hi]
@@ -576,11 +619,17 @@ impl StripWindow {
         if !same {
             return None;
         }
-        let (common, e) = self.gap_change(c, f, rail_z)?;
-        let summary = self.held_by + common > 3.0 * e
-            && -self.failed_by + common < -3.0 * e
-            && self.ordered_by > 2.0 * e;
-        summary.then_some((common, e))
+        let change = self.gap_change(c, f, rail_z)?;
+        let common = change[0];
+        self.far
+            .iter()
+            .all(|far| {
+                let e = Self::rest_bound(change, far.slope);
+                far.held_by + common > 3.0 * e
+                    && -far.failed_by + common < -3.0 * e
+                    && far.ordered_by > 2.0 * e
+            })
+            .then_some(change)
     }
 
     /// Whether the bound alone keeps every test's answer (none recomputed).
@@ -591,10 +640,10 @@ impl StripWindow {
         span: &(Frame, usize, usize, usize, usize),
         rail_z: f64,
     ) -> bool {
-        self.provable(c, span, rail_z).is_some_and(|(common, e)| {
+        self.provable(c, span, rail_z).is_some_and(|change| {
             self.near[..self.near_count]
                 .iter()
-                .all(|t| t.kept(common, e))
+                .all(|(t, slope)| t.kept(change[0], Self::rest_bound(change, *slope)))
         })
     }
 
@@ -608,13 +657,13 @@ impl StripWindow {
         span: &(Frame, usize, usize, usize, usize),
         rail_z: f64,
     ) -> bool {
-        let Some((common, e)) = self.provable(c, span, rail_z) else {
+        let Some(change) = self.provable(c, span, rail_z) else {
             return false;
         };
         let (f, reach_lo, last, _, _) = span;
         let mut recomputed = false;
-        for t in &self.near[..self.near_count] {
-            if t.kept(common, e) {
+        for (t, slope) in &self.near[..self.near_count] {
+            if t.kept(change[0], Self::rest_bound(change, *slope)) {
                 continue;
             }
             let k = t.k as usize;
@@ -654,15 +703,16 @@ impl WheelRailContact {
             window.forget();
             return;
         };
-        if window.holds(self, &span, rail_z) {
-            window.kept += 1;
+        let StripWindow { walk, cache } = window;
+        if walk.holds(self, &span, rail_z) {
+            walk.kept += 1;
             let f = &span.0;
             let mut runs = Runs {
                 run: [Run::default(); MAX_RUNS],
                 count: 0,
                 open: false,
             };
-            for s in &window.segments[..window.count] {
+            for s in &walk.segments[..walk.count] {
                 self.add_strips(f, rail_z, s.from as usize, s.to as usize, &mut runs);
                 if s.close {
                     runs.open = false;
@@ -671,7 +721,7 @@ impl WheelRailContact {
             self.patches_from_runs(f, &mut runs, out);
             return;
         }
-        self.strip_walk(span, rail_z, true, Some(window), out);
+        self.strip_walk(span, rail_z, true, Some(walk), cache, out);
     }
 }
 
@@ -726,7 +776,7 @@ mod tests {
 
     /// The held record's strip ranges.
     fn ranges(w: &StripWindow) -> Vec<(u32, u32, bool)> {
-        w.segments[..w.count]
+        w.walk.segments[..w.walk.count]
             .iter()
             .map(|s| (s.from, s.to, s.close))
             .collect()
@@ -802,30 +852,50 @@ mod tests {
         let (mut inside, mut outside) = (0, 0);
         for (side, rest, rail_z) in loaded_poses(&c) {
             let w0 = walked(&c, side, &rest, rail_z);
-            if !w0.held || w0.ordered_by < 1e-9 {
+            // Each summarised class and each near test bounds dz with its own E.
+            let e = |slope: f64| ROUND_OFF * (1.0 + slope);
+            // (An order a height change cannot move, but too close for the bound: skipped.)
+            let tight = w0
+                .walk
+                .far
+                .iter()
+                .any(|f| f.ordered_by <= 2.0 * e(f.slope) + 1e-9)
+                || w0.walk.near[..w0.walk.near_count].iter().any(|(t, slope)| {
+                    t.needed()
+                        .1
+                        .is_some_and(|(_, x)| x.abs() <= 2.0 * e(*slope) + 1e-9)
+                });
+            if !w0.walk.held || tight {
                 continue;
             }
-            let e = ROUND_OFF * (1.0 + w0.rail_slope);
-            let (mut held_by, mut failed_by) = (w0.held_by, w0.failed_by);
-            for t in &w0.near[..w0.near_count] {
+            let (mut up, mut down) = (f64::INFINITY, f64::INFINITY);
+            for f in &w0.walk.far {
+                up = up.min(f.failed_by - 3.0 * e(f.slope));
+                down = down.min(f.held_by - 3.0 * e(f.slope));
+            }
+            for (t, slope) in &w0.walk.near[..w0.walk.near_count] {
                 match t.needed().0 {
-                    Some((true, m)) => held_by = held_by.min(m),
-                    Some((false, m)) => failed_by = failed_by.min(-m),
+                    Some((true, m)) => down = down.min(m - 3.0 * e(*slope)),
+                    Some((false, m)) => up = up.min(-m - 3.0 * e(*slope)),
                     None => {}
                 }
             }
-            for (limit, sign) in [(failed_by, 1.0), (held_by, -1.0)] {
-                if !(limit > 1e3 * e && limit < 1e-3) {
+            for (limit, sign) in [(up, 1.0), (down, -1.0)] {
+                if !(limit > 1e-9 && limit < 1e-3) {
                     continue;
                 }
                 for (factor, proven) in [(0.999, true), (1.001, false)] {
-                    let dz = factor * (limit - 3.5 * e);
+                    let dz = factor * limit;
                     let pose = WheelsetPose {
                         z: rest.z + sign * dz,
                         ..rest
                     };
                     let span = c.strip_span(side, &pose, true).unwrap();
-                    assert_eq!(w0.proven(&c, &span, rail_z), proven, "{side:?} {pose:?}");
+                    assert_eq!(
+                        w0.walk.proven(&c, &span, rail_z),
+                        proven,
+                        "{side:?} {pose:?}"
+                    );
                     let mut w = w0.clone();
                     c.patches_keeping(side, &pose, rail_z, &mut w, &mut out);
                     c.patches(side, &pose, rail_z, &mut full);
@@ -854,7 +924,7 @@ mod tests {
         let mut changes = 0;
         for (side, rest, rail_z) in loaded_poses(&c) {
             let w0 = walked(&c, side, &rest, rail_z);
-            if !w0.held {
+            if !w0.walk.held {
                 continue;
             }
             let moved = |axis: usize, t: f64| {
@@ -878,7 +948,7 @@ mod tests {
                 let span = c.strip_span(side, &p, true).unwrap();
                 let mut w = w0.clone();
                 assert!(
-                    !w0.proven(&c, &span, rz) && !w.holds(&c, &span, rz),
+                    !w0.walk.proven(&c, &span, rz) && !w.walk.holds(&c, &span, rz),
                     "kept a changed walk: {side:?} axis {axis} by {t:e} from {rest:?}"
                 );
             };
