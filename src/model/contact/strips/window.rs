@@ -37,11 +37,13 @@
 //!
 //! (`lower` moves by C +- E, each second difference by 4 E, so the dip by 2 E; the extension's
 //! conjunction keeps a true answer if both parts do, a false one if a failed part does.)
-//! The tests far from their edge are summarised by three numbers (the smallest m among
-//! those that held, the smallest -m among those that failed, the smallest |D|); up to
-//! `MAX_NEAR` tests near it (either slack below `NEAR_SLACK`) are held one by one, and one
-//! that the bound cannot keep is recomputed from its four gaps at the new pose (the same
-//! bits as a walk would compute, `node_gaps`): if it gives the held answer, it stands.
+//! E depends on the rail's slope near a test's nodes (below), so the tests far from their
+//! edge are summarised per slope class (`SLOPE_CLASSES`) by three numbers each (the
+//! smallest m among those that held, the smallest -m among those that failed, the smallest
+//! |D|) and the class's largest slope bound; up to `MAX_NEAR` tests near it (either slack,
+//! |m| / 3 or |D| / 2, below `NEAR_SLACK`) are held one by one with their own, and one that
+//! the bound cannot keep is recomputed from its four gaps at the new pose (the same bits as
+//! a walk would compute, `node_gaps`): if it gives the held answer, it stands.
 //!
 //! # The bound on the gaps' change
 //! Between the walk's pose (subscript o) and a new one (n), every node i of the tests at
@@ -64,8 +66,10 @@
 //! r_max |d sin theta| s_max / sqrt(1 - s_max^2), |d sin theta| <= |r'|_max |d tan psi'| (the
 //! clamp does not stretch), s_max = min(0.95, |r'|_max max |tan psi'|) bounding |sin theta|
 //! at both poses; and S the largest |slope| of the linear rail within `NEAR_CELLS` rail
-//! intervals of every node's u at the walk (`batch::Lanes::slope_near`), which holds while
-//! B < `NEAR_CELLS` du. C is the wheel's own motion relative to its rail at the nodes'
+//! intervals of the u of the test's four nodes at the walk (`batch::Lanes::slope_near`,
+//! through `node_gaps_near`; a class's largest), which holds while B < `NEAR_CELLS` du
+//! (|H(u_n) - H(u_o)| <= S |du| on the piecewise linear rail, continuous and `NO_RAIL`
+//! beyond its table). C is the wheel's own motion relative to its rail at the nodes'
 //! middle (the wheelset's height and roll and the rail input's height cancel there as they do
 //! in the gap); E is small with the window's width and the rail's slope. The flexible rail's
 //! shift and the lateral irregularity move y_w (the pose the search sees), the vertical ones
@@ -92,10 +96,12 @@ use crate::model::profile::Side;
 const MAX_SEGMENTS: usize = 8;
 
 /// Most tests near their edge held one by one (the rest join the summary: still proven).
-const MAX_NEAR: usize = 8;
+const MAX_NEAR: usize = 12;
 
-/// A test whose slack (|m| / 3 or |D| / 2) is below this is held one by one, m.
-const NEAR_SLACK: f64 = 2e-6;
+/// A test whose slack (|m| / 3 or |D| / 2) is below this is held one by one, m (bench case,
+/// calls kept and instructions per step: 2 um, 8 held: 90.5 %, 4 um, 12 held: 92.0 %,
+/// 172.3 k; 8 um, 16 held: 92.1 %, 174.3 k, the recomputations cost more than they save).
+const NEAR_SLACK: f64 = 4e-6;
 
 /// Round-off allowance per unit of (1 + S), m (see the module docs: about 100x what a gap
 /// and a test's sums can differ by through rounding alone).
@@ -248,8 +254,10 @@ impl Test {
 
 /// Upper ends of the rail slope classes of the summarised tests (a test's class: the
 /// largest slope bound S near its nodes): each class is bounded with its own S, so that a
-/// window reaching the gauge corner (S up to 20 and more) does not widen its tread tests'.
-const SLOPE_CLASSES: [f64; 4] = [0.25, 1.0, 4.0, f64::INFINITY];
+/// window reaching the gauge corner (S 3-20) or the flank, vertical on a 1:20 rail inclined
+/// by 1:20 (S beyond 1000), does not widen its tread tests' bound (S < 0.25). Bench case,
+/// share of the calls kept with 4 classes (0.25, 1, 4, inf): 89.3 %; with these 6: 90.5 %.
+const SLOPE_CLASSES: [f64; 6] = [0.25, 1.0, 4.0, 16.0, 64.0, f64::INFINITY];
 
 /// The summary of the tests of one slope class far from their edge.
 #[derive(Debug, Clone, Copy)]
