@@ -29,7 +29,7 @@ use std::path::PathBuf;
 
 use railwagon::model::simulation::{
     Parameters, Simulation, StepOutcome, CREEP_FASTSIM, CREEP_FASTSIM_TABLE, NEWTON_BOUNDED,
-    NEWTON_BOUNDED_LOAD, NEWTON_FAST, NEWTON_REFERENCE, NEWTON_SWITCHING,
+    NEWTON_BOUNDED_LOAD, NEWTON_FAST, NEWTON_RAIL_HEADS, NEWTON_REFERENCE, NEWTON_SWITCHING,
 };
 
 fn resources() -> PathBuf {
@@ -91,8 +91,22 @@ fn run_newton(
     distance: f64,
     mu: f64,
 ) -> Summary {
+    run_newton_on(0.0, newton_mode, speed, grade, irregularity, distance, mu)
+}
+
+/// [`run_newton`] on a rail of lateral stiffness `rail_lateral_stiffness` (0: rigid).
+fn run_newton_on(
+    rail_lateral_stiffness: f64,
+    newton_mode: i32,
+    speed: f64,
+    grade: i32,
+    irregularity: i32,
+    distance: f64,
+    mu: f64,
+) -> Summary {
     let parameters = Parameters {
         newton_mode,
+        rail_lateral_stiffness,
         ..case(speed, grade, irregularity, mu)
     };
     run_parameters(&parameters, distance)
@@ -332,12 +346,26 @@ fn newton_table_against_the_reference(newton_mode: i32) {
 /// [`newton_table_against_the_reference`] over `grades` x similar, dissimilar x `speeds`; with
 /// `assert_maxima` false only the verdicts and first trip times are asserted (the maxima printed).
 fn newton_table_over(newton_mode: i32, grades: &[i32], speeds: &[f64], assert_maxima: bool) {
+    newton_table_on(0.0, newton_mode, grades, speeds, assert_maxima);
+}
+
+/// [`newton_table_over`] on a rail of lateral stiffness `rail_lateral_stiffness`.
+fn newton_table_on(
+    rail_lateral_stiffness: f64,
+    newton_mode: i32,
+    grades: &[i32],
+    speeds: &[f64],
+    assert_maxima: bool,
+) {
     let mut failures = Vec::new();
     let mut chaotic = Vec::new();
     for &grade in grades {
         for irregularity in [1, 2] {
             for &speed in speeds {
-                let run = |mode, mu| run_newton(mode, speed, grade, irregularity, 200.0, mu);
+                let run = |mode, mu| {
+                    let k_r = rail_lateral_stiffness;
+                    run_newton_on(k_r, mode, speed, grade, irregularity, 200.0, mu)
+                };
                 let reference = run(NEWTON_REFERENCE, 0.5);
                 let compare = |summary: &Summary| {
                     compare_summaries(summary, &reference, speed, grade, irregularity, 200.0)
@@ -443,6 +471,53 @@ fn switching_damping_newton_against_the_reference_over_every_grade() {
         &[1, 2, 3, 4, 5, 6],
         &[40.0, 70.0, 100.0],
         false,
+    );
+}
+
+/// The flexible rail of docs/wagon.md (a UIC60 rail on its fastenings, N/m per wheel).
+const FLEXIBLE_RAIL: f64 = 3.0e7;
+
+#[test]
+fn rail_head_newton_keeps_maxima_and_verdicts_on_a_short_run() {
+    // `newton_mode` 7 on the flexible rail: the rail heads' deflections are Newton unknowns
+    // (rail_heads.rs) where the reference solves them inside every residual to 1e-6 N; the
+    // same equations, so the same rule as the rigid rail's modes: maxima within 1 % of the
+    // reference iteration on the same rail, verdicts and first trip times identical.
+    header_for("reference Newton iteration / newton_mode 7, flexible rail 3e7 N/m");
+    let fast = run_newton_on(FLEXIBLE_RAIL, NEWTON_RAIL_HEADS, 40.0, 4, 2, 100.0, 0.5);
+    let reference = run_newton_on(FLEXIBLE_RAIL, NEWTON_REFERENCE, 40.0, 4, 2, 100.0, 0.5);
+    let failures = compare_summaries(&fast, &reference, 40.0, 4, 2, 100.0);
+    assert!(failures.is_empty(), "{failures:#?}");
+}
+
+#[test]
+#[ignore = "24 runs of 200 m on the flexible rail, a few minutes; scripts/accuracy-table"]
+fn rail_head_newton_against_the_reference_over_the_study_cases() {
+    // The table for `newton_mode` = 7 on the flexible rail (3e7 N/m), with the rule of
+    // `newton_table_against_the_reference`: the reference is the reference iteration on the
+    // same rail (its deflections solved inside each residual).
+    header_for("reference Newton iteration / newton_mode 7, flexible rail 3e7 N/m");
+    newton_table_on(
+        FLEXIBLE_RAIL,
+        NEWTON_RAIL_HEADS,
+        &[1, 4],
+        &[40.0, 100.0],
+        true,
+    );
+}
+
+#[test]
+#[ignore = "24 runs of 200 m on the flexible rail, a few minutes; scripts/accuracy-table"]
+fn switching_damping_newton_on_the_flexible_rail_over_the_study_cases() {
+    // The same table for `newton_mode` = 6 (the deflections solved inside each residual), the
+    // default on the flexible rail before mode 7: what mode 7's figures compare with.
+    header_for("reference Newton iteration / newton_mode 6, flexible rail 3e7 N/m");
+    newton_table_on(
+        FLEXIBLE_RAIL,
+        NEWTON_SWITCHING,
+        &[1, 4],
+        &[40.0, 100.0],
+        true,
     );
 }
 

@@ -16,6 +16,7 @@ pub mod kik_piotrowski;
 pub mod modal;
 pub mod newmark;
 pub mod profile;
+pub mod rail_heads;
 pub mod simulation;
 pub mod suspension;
 /// The input-file reader shared by every FMU crate of the workspace (crate `model-files`).

@@ -142,10 +142,11 @@ pub trait SecondOrderSystem<const N: usize> {
         out: &mut IterationMatrices<N>,
     );
 
-    /// Called once a step (or `Newmark::set_state`) has accepted the state at time `t`, after
-    /// the residual of the accepted iterate: a system with internal history (the wagon's
-    /// damped rail heads) stores it here. Default: nothing.
-    fn step_accepted(&mut self, _t: f64) {}
+    /// Called once a step (or `Newmark::set_state`) has accepted the state `q` at time `t`,
+    /// after the residual of the accepted iterate (which the last correction has moved on to
+    /// `q`): a system with internal history (the wagon's damped rail heads) stores it here.
+    /// Default: nothing.
+    fn step_accepted(&mut self, _t: f64, _q: &Vector<N>) {}
 
     /// Which smooth branch of its piecewise-smooth force laws the system's last residual
     /// evaluation was on (the wagon: the number of loaded contact patches of each wheel), for
@@ -155,6 +156,20 @@ pub trait SecondOrderSystem<const N: usize> {
     /// `residual_tolerance`).
     fn load_scale(&self) -> f64 {
         0.0
+    }
+
+    /// The coordinates from this index on are algebraic: massless, their residual rows hold
+    /// no acceleration and no velocity of theirs (a system with such coordinates integrates any
+    /// rate they have itself, e.g. the wagon's rail heads on their springs and dampers, whose
+    /// damper takes the step from its own accepted history). Their rows carry no mass, so
+    /// [`Newmark::set_state`] leaves them out of the initial acceleration (theirs stays 0). Their
+    /// velocity and acceleration are not the scheme's (a massless coordinate's Newmark
+    /// acceleration has an undamped alternating mode): after each step they are those of the
+    /// parabola through the coordinate's last three accepted values, at the step's end, and the
+    /// predictor keeps the acceleration, so it extrapolates the coordinate along that parabola.
+    /// Default N: none.
+    fn first_algebraic(&self) -> usize {
+        N
     }
 
     /// [`ConvergenceTest::Bounded`]: the contraction rate of the modified Newton iteration is
@@ -874,12 +889,21 @@ impl<const N: usize> Newmark<N> {
         } = &mut *self.scratch;
         system.iteration_matrices(t, q, v, &a, matrices);
         self.stats.matrix_evaluations += 1;
-        lu.factor(&matrices.mass)
-            .map_err(|dof| NewmarkError::SingularMatrix {
-                time: t,
-                last_good_time: fail_time,
-                worst_dof: dof,
-            })?;
+        // Algebraic coordinates have no mass: their accelerations stay 0 (a unit diagonal in
+        // the factored copy, their residual rows dropped below).
+        let algebraic = system.first_algebraic().min(N);
+        for k in algebraic..N {
+            matrices.mass[(k, k)] = 1.0;
+        }
+        let factored = lu.factor(&matrices.mass);
+        for k in algebraic..N {
+            matrices.mass[(k, k)] = 0.0;
+        }
+        factored.map_err(|dof| NewmarkError::SingularMatrix {
+            time: t,
+            last_good_time: fail_time,
+            worst_dof: dof,
+        })?;
         self.stats.factorisations += 1;
         let mut converged = false;
         let mut worst = (0, 0.0);
@@ -893,6 +917,10 @@ impl<const N: usize> Newmark<N> {
                     worst_dof: i,
                     residual: r[i],
                 });
+            }
+            // The algebraic rows are not an equation for a (q is given here).
+            for k in algebraic..N {
+                r[k] = 0.0;
             }
             worst = (r.iamax(), r[r.iamax()]);
             if worst.1.abs() <= self.settings.residual_tolerance {
@@ -938,7 +966,7 @@ impl<const N: usize> Newmark<N> {
             self.evaluate_switching(system, t, q, v, &a);
             self.low_rank.reset();
         }
-        system.step_accepted(t);
+        system.step_accepted(t, q);
         Ok(())
     }
 
@@ -1250,6 +1278,11 @@ impl<const N: usize> Newmark<N> {
         } else {
             self.a
         };
+        // Algebraic coordinates keep their parabola's curvature (its extrapolation amplifies the
+        // noise of their accepted values, within the tolerances, sevenfold).
+        for k in system.first_algebraic().min(N)..N {
+            a[k] = self.a[k];
+        }
         let mut q = q_base + a * hb;
         let mut v = v_base + a * hg;
 
@@ -1428,6 +1461,20 @@ impl<const N: usize> Newmark<N> {
             }
         }
         // The convergence test has passed; accept.
+        // Algebraic coordinates: the rate and curvature of the parabola through their last
+        // three values (`SecondOrderSystem::first_algebraic`); `before` is the mean rate of the
+        // step before, which the parabola of that step had at its middle.
+        for k in system.first_algebraic().min(N)..N {
+            let rate = (q[k] - self.q[k]) / h;
+            let h0 = self.previous_step;
+            if h0 > 0.0 {
+                let before = self.v[k] - 0.5 * h0 * self.a[k];
+                a[k] = 2.0 * (rate - before) / (h0 + h);
+            } else {
+                a[k] = 0.0;
+            }
+            v[k] = rate + 0.5 * h * a[k];
+        }
         self.time = t_next;
         self.q = q;
         self.v = v;
@@ -1449,7 +1496,7 @@ impl<const N: usize> Newmark<N> {
         } else {
             measured.clamp(CONTRACTION_FLOOR, 1.0)
         };
-        system.step_accepted(t_next);
+        system.step_accepted(t_next, &self.q);
         self.stats.steps += 1;
         self.stats.max_step_iterations = self.stats.max_step_iterations.max(iterations);
         // iterations counts the final, free correction as well.
@@ -2288,6 +2335,231 @@ mod tests {
         let mut nm = Newmark::new(settings, &mut sys, 0.0, &q0, &Vector::<2>::zeros()).unwrap();
         nm.advance_to(&mut sys, 1.0).unwrap();
         (*nm.q(), *nm.statistics())
+    }
+
+    /// A mass m on a spring k1 to a massless node y, held by a spring k2 and a damper c to the
+    /// ground (the wagon's wheel on its flexible rail head, in one dimension), with a cubic
+    /// spring on the mass so the iteration has work to do. `nested` solves the node's balance
+    /// k1 (y - x) + k2 y + c (y - y_n) / h = 0 (backward Euler from its accepted y_n) inside the
+    /// residual, a 1-DOF system; otherwise y is the second, algebraic coordinate with that
+    /// balance as its row.
+    struct SpringNode {
+        m: f64,
+        k1: f64,
+        k2: f64,
+        c: f64,
+        k3: f64,
+        /// The node's accepted y and its time.
+        history: (f64, f64),
+        /// The node's y at the last residual (nested).
+        node: f64,
+    }
+    impl SpringNode {
+        fn new() -> Self {
+            SpringNode {
+                m: 2.0,
+                k1: 4.0e4,
+                k2: 1.0e4,
+                c: 30.0,
+                k3: 4.0e6,
+                history: (0.0, f64::NAN),
+                node: 0.0,
+            }
+        }
+        fn damper_rate(&self, t: f64) -> f64 {
+            let h = t - self.history.1;
+            if h > 0.0 {
+                self.c / h
+            } else {
+                0.0
+            }
+        }
+        fn mass_force(&self, x: f64, y: f64, a: f64) -> f64 {
+            self.m * a + self.k1 * (x - y) + self.k3 * x * x * x
+        }
+    }
+    impl SecondOrderSystem<1> for SpringNode {
+        fn residual(
+            &mut self,
+            t: f64,
+            q: &Vector<1>,
+            _v: &Vector<1>,
+            a: &Vector<1>,
+            r: &mut Vector<1>,
+        ) {
+            let rate = self.damper_rate(t);
+            self.node = (self.k1 * q[0] + rate * self.history.0) / (self.k1 + self.k2 + rate);
+            r[0] = self.mass_force(q[0], self.node, a[0]);
+        }
+        fn iteration_matrices(
+            &mut self,
+            t: f64,
+            q: &Vector<1>,
+            v: &Vector<1>,
+            a: &Vector<1>,
+            out: &mut IterationMatrices<1>,
+        ) {
+            let mut r0 = Vector::<1>::zeros();
+            self.residual(t, q, v, a, &mut r0);
+            out.mass[0] = self.m;
+            finite_difference_tangents(self, t, q, v, a, &r0, 1.0, out);
+        }
+        fn step_accepted(&mut self, t: f64, _q: &Vector<1>) {
+            self.history = (self.node, t);
+        }
+    }
+    impl SecondOrderSystem<2> for SpringNode {
+        fn residual(
+            &mut self,
+            t: f64,
+            q: &Vector<2>,
+            _v: &Vector<2>,
+            a: &Vector<2>,
+            r: &mut Vector<2>,
+        ) {
+            let rate = self.damper_rate(t);
+            r[0] = self.mass_force(q[0], q[1], a[0]);
+            r[1] = self.k1 * (q[1] - q[0]) + self.k2 * q[1] + rate * (q[1] - self.history.0);
+        }
+        fn iteration_matrices(
+            &mut self,
+            t: f64,
+            q: &Vector<2>,
+            v: &Vector<2>,
+            a: &Vector<2>,
+            out: &mut IterationMatrices<2>,
+        ) {
+            let mut r0 = Vector::<2>::zeros();
+            self.residual(t, q, v, a, &mut r0);
+            out.mass.fill(0.0);
+            out.mass[(0, 0)] = self.m;
+            finite_difference_tangents(self, t, q, v, a, &r0, 1.0, out);
+        }
+        fn step_accepted(&mut self, t: f64, q: &Vector<2>) {
+            self.history = (q[1], t);
+        }
+        fn first_algebraic(&self) -> usize {
+            1
+        }
+    }
+
+    #[test]
+    fn an_algebraic_coordinate_gives_the_answer_of_its_balance_solved_in_the_residual() {
+        // The same equations solved two ways: the node's balance inside each residual (exactly,
+        // in closed form) or as an algebraic row of the iteration. Each accepted step is within
+        // the tolerances (1e-10 N, 1e-14 m) of the discrete solution, whose errors the damped
+        // system does not grow: over 2000 steps the two agree to 1e-10 m on a 5 mm motion.
+        // The node starts at its static equilibrium for x0: y0 = k1 x0 / (k1 + k2).
+        let x0 = 0.005;
+        let y0 = 4.0e4 * x0 / 5.0e4;
+        let run_nested = || {
+            let mut sys = SpringNode::new();
+            let mut nm = Newmark::new(
+                settings(1e-4),
+                &mut sys,
+                0.0,
+                &Vector::<1>::new(x0),
+                &Vector::<1>::zeros(),
+            )
+            .unwrap();
+            let mut path = Vec::new();
+            for k in 1..=20 {
+                nm.advance_to(&mut sys, 0.01 * f64::from(k)).unwrap();
+                path.push((nm.q()[0], sys.history.0));
+            }
+            (path, *nm.statistics())
+        };
+        let run_algebraic = |convergence: ConvergenceTest| {
+            let mut sys = SpringNode::new();
+            let s = NewmarkSettings {
+                convergence,
+                predictor: Predictor::Quadratic,
+                ..settings(1e-4)
+            };
+            let q0 = Vector::<2>::new(x0, y0);
+            let mut nm = Newmark::new(s, &mut sys, 0.0, &q0, &Vector::<2>::zeros()).unwrap();
+            // The initial acceleration leaves the massless row out: a0 = -(k1 (x0 - y0) + k3 x0^3) / m.
+            let a0 = -(4.0e4 * (x0 - y0) + 4.0e6 * x0.powi(3)) / 2.0;
+            assert!(
+                (nm.a()[0] - a0).abs() <= 1e-9 * a0.abs(),
+                "{} {a0}",
+                nm.a()[0]
+            );
+            assert_eq!(nm.a()[1], 0.0);
+            let mut path = Vec::new();
+            for k in 1..=20 {
+                nm.advance_to(&mut sys, 0.01 * f64::from(k)).unwrap();
+                path.push((nm.q()[0], nm.q()[1]));
+            }
+            (path, *nm.statistics())
+        };
+        let (nested, nested_stats) = run_nested();
+        for convergence in [ConvergenceTest::Residual, ConvergenceTest::Bounded] {
+            let (algebraic, stats) = run_algebraic(convergence);
+            assert_eq!(stats.steps, nested_stats.steps);
+            for (k, (n, g)) in nested.iter().zip(&algebraic).enumerate() {
+                assert!(
+                    (n.0 - g.0).abs() <= 1e-10 && (n.1 - g.1).abs() <= 1e-10,
+                    "{convergence:?} at {} s: nested {n:?}, algebraic {g:?}",
+                    0.01 * (k + 1) as f64
+                );
+            }
+            // The motion is a decaying oscillation of the series spring, not a rest.
+            assert!(algebraic.iter().any(|p| p.0 < -0.001), "{algebraic:?}");
+        }
+    }
+
+    #[test]
+    fn an_algebraic_coordinate_is_extrapolated_along_its_parabola() {
+        // After three steps of a coordinate that the system moves as y = t^2 (its row
+        // y - t^2 = 0), the predictor lands on the parabola: the first residual of the next
+        // step is 0 up to round-off, so each step takes one residual and one correction.
+        struct Parabola;
+        impl SecondOrderSystem<2> for Parabola {
+            fn residual(
+                &mut self,
+                t: f64,
+                q: &Vector<2>,
+                _v: &Vector<2>,
+                a: &Vector<2>,
+                r: &mut Vector<2>,
+            ) {
+                r[0] = a[0] + q[0];
+                r[1] = 1e6 * (q[1] - t * t);
+            }
+            fn iteration_matrices(
+                &mut self,
+                _t: f64,
+                _q: &Vector<2>,
+                _v: &Vector<2>,
+                _a: &Vector<2>,
+                out: &mut IterationMatrices<2>,
+            ) {
+                *out = IterationMatrices::default();
+                out.mass[(0, 0)] = 1.0;
+                out.stiffness[(0, 0)] = 1.0;
+                out.stiffness[(1, 1)] = 1e6;
+            }
+            fn first_algebraic(&self) -> usize {
+                1
+            }
+        }
+        let mut sys = Parabola;
+        let s = NewmarkSettings {
+            residual_tolerance: 1e-9,
+            ..settings(0.01)
+        };
+        let zero = Vector::<2>::zeros();
+        let mut nm = Newmark::new(s, &mut sys, 0.0, &zero, &zero).unwrap();
+        nm.advance_to(&mut sys, 0.03).unwrap();
+        let before = nm.statistics().residual_evaluations;
+        nm.advance_to(&mut sys, 0.5).unwrap();
+        let after = nm.statistics().residual_evaluations;
+        // 47 steps; with the linear extrapolation each first residual would be 1e6 h^2 = 100.
+        assert_eq!(after - before, 47, "{:?}", nm.statistics());
+        assert!((nm.q()[1] - 0.25).abs() < 1e-12, "{}", nm.q()[1]);
+        assert!((nm.v()[1] - 1.0).abs() < 1e-9, "rate {}", nm.v()[1]);
+        assert!((nm.a()[1] - 2.0).abs() < 1e-6, "curvature {}", nm.a()[1]);
     }
 
     /// The fast iteration of the wagon: quadratic predictor, predicted convergence test.

@@ -26,6 +26,7 @@ use crate::model::inputs::{
 };
 use crate::model::newmark::{ConvergenceTest, Newmark, NewmarkError, NewmarkSettings, Predictor};
 use crate::model::profile::{RailProfile, Side, WheelProfile};
+use crate::model::rail_heads::RailHeadStepper;
 use crate::model::track::{
     AmplitudeConvention, MeasuredInterpolation, RailIrregularity, SpectrumUnit, Track, TrackSpec,
 };
@@ -117,6 +118,12 @@ pub const NEWTON_BOUNDED_LOAD: i32 = 5;
 /// [`RECENT_RATE_HALF_LIFE`]: 21 % fewer residuals per step on the bench case; it holds the
 /// accuracy table, and is the default since session 10 (docs/performance.md).
 pub const NEWTON_SWITCHING: i32 = 6;
+/// `newton_mode` value of the switching-damping iteration (as 6) with, on a flexible rail
+/// (`rail_lateral_stiffness` > 0), the eight rail head deflections as unknowns of the Newton
+/// iteration instead of a deflection solve inside every residual (rail_heads.rs): the same
+/// equations, one contact evaluation per wheel and residual instead of 3.3. On the rigid rail
+/// and the lumped track it is mode 6, bit for bit.
+pub const NEWTON_RAIL_HEADS: i32 = 7;
 /// The bounded test's contraction bound of `newton_mode` 6: the true rates of the steps it
 /// accepted on the study cases, with the switching elements carried, were 0.001 in the median
 /// and at most 0.023 on grade 4 (0.1 in `newton_mode` 4 and 5; docs/performance.md, session 10).
@@ -432,11 +439,11 @@ impl Parameters {
                 "0 <= rail_inclination <= 0.1 rad (1:20 = 0.05, 1:40 = 0.025)",
             );
         }
-        if !(NEWTON_FAST..=NEWTON_SWITCHING).contains(&self.newton_mode) {
+        if !(NEWTON_FAST..=NEWTON_RAIL_HEADS).contains(&self.newton_mode) {
             return out(
                 "newton_mode",
                 f64::from(self.newton_mode),
-                "1 (fast), 2 (the reference), 3 (predicted convergence), 4 (bounded prediction), 5 (bounded prediction at 1e-4 of the smallest wheel load) or 6 (5 with the switching suspension damping in the iteration matrix)",
+                "1 (fast), 2 (the reference), 3 (predicted convergence), 4 (bounded prediction), 5 (bounded prediction at 1e-4 of the smallest wheel load) 6 (5 with the switching suspension damping in the iteration matrix) or 7 (6 with a flexible rail's head deflections as Newton unknowns)",
             );
         }
         if !(self.start_position.is_finite() && self.start_position.abs() <= START_POSITION_MAX) {
@@ -993,6 +1000,7 @@ impl Simulation {
         }
         wagon.set_speed_input(speed_input);
         wagon.set_inputs(&lines, 0.0);
+        let switching = matches!(parameters.newton_mode, NEWTON_SWITCHING | NEWTON_RAIL_HEADS);
         let settings = NewmarkSettings {
             step: parameters.internal_step,
             // The equations are in N and N m with wheel loads of 3.3e4 N: 1 N is 3e-5 of them,
@@ -1001,7 +1009,7 @@ impl Simulation {
             residual_tolerance: 1.0,
             predicted_residual_fraction: if matches!(
                 parameters.newton_mode,
-                NEWTON_BOUNDED_LOAD | NEWTON_SWITCHING
+                NEWTON_BOUNDED_LOAD | NEWTON_SWITCHING | NEWTON_RAIL_HEADS
             ) {
                 PREDICTED_RESIDUAL_FRACTION
             } else {
@@ -1011,16 +1019,18 @@ impl Simulation {
             displacement_tolerance: 1e-10,
             convergence: match parameters.newton_mode {
                 NEWTON_PREDICTED => ConvergenceTest::Predicted,
-                NEWTON_BOUNDED | NEWTON_BOUNDED_LOAD | NEWTON_SWITCHING => ConvergenceTest::Bounded,
+                NEWTON_BOUNDED | NEWTON_BOUNDED_LOAD | NEWTON_SWITCHING | NEWTON_RAIL_HEADS => {
+                    ConvergenceTest::Bounded
+                }
                 _ => ConvergenceTest::Residual,
             },
-            switching_damping: parameters.newton_mode == NEWTON_SWITCHING,
-            contraction_bound: if parameters.newton_mode == NEWTON_SWITCHING {
+            switching_damping: switching,
+            contraction_bound: if switching {
                 SWITCHING_CONTRACTION_BOUND
             } else {
                 NewmarkSettings::default().contraction_bound
             },
-            recent_rate_half_life: if parameters.newton_mode == NEWTON_SWITCHING {
+            recent_rate_half_life: if switching {
                 RECENT_RATE_HALF_LIFE
             } else {
                 0.0
@@ -1040,6 +1050,13 @@ impl Simulation {
             .map_err(|e| setup("track_support_file")(&e))?;
             WagonStepper::supported(settings, &mut wagon, support)
                 .map_err(|e| setup("track_model")(&e))?
+        } else if parameters.rail_lateral_stiffness > 0.0
+            && parameters.newton_mode == NEWTON_RAIL_HEADS
+        {
+            WagonStepper::RailHeads(
+                RailHeadStepper::start(settings, &mut wagon)
+                    .map_err(|e| setup("rail heads")(&e))?,
+            )
         } else {
             let (q, v, _) = wagon
                 .static_equilibrium()
@@ -1700,6 +1717,7 @@ impl Simulation {
         self.body_acceleration = core::array::from_fn(|j| tail[2 + j]);
         self.wagon.set_wheel_forces(forces);
         self.wagon.accept_rail_state(self.stepper.time());
+        self.stepper.place_rails(&mut self.wagon);
         self.derailed = derailed.then_some(reason);
         self.update_outputs();
         Ok(())

@@ -65,6 +65,7 @@ use crate::model::newmark::{
     NewmarkSettings, NewmarkStatistics, SecondOrderSystem, SwitchingDamping, SwitchingLaw, Vector,
     MAX_SWITCHING,
 };
+use crate::model::rail_heads::RailHeadStepper;
 use crate::model::wagon::{
     DofMatrix, Dofs, RailMotion, RailMotions, Wagon, WagonError, WheelForces, N_DOF, N_WHEELSETS,
 };
@@ -787,6 +788,8 @@ pub enum WagonStepper {
     Rigid(Newmark<N_DOF>),
     /// Per-wheel rail and sleeper masses (`track_model` = 1).
     Supported(SupportedStepper),
+    /// The flexible rail's head deflections as unknowns (`newton_mode` 7, rail_heads.rs).
+    RailHeads(RailHeadStepper),
 }
 
 impl WagonStepper {
@@ -820,6 +823,7 @@ impl WagonStepper {
         match self {
             WagonStepper::Rigid(n) => n.time(),
             WagonStepper::Supported(s) => s.newmark.time(),
+            WagonStepper::RailHeads(s) => s.newmark().time(),
         }
     }
     /// The wagon's 48 coordinates.
@@ -827,6 +831,7 @@ impl WagonStepper {
         match self {
             WagonStepper::Rigid(n) => n.q(),
             WagonStepper::Supported(s) => &s.q,
+            WagonStepper::RailHeads(s) => s.q(),
         }
     }
     /// The wagon's 48 velocities.
@@ -834,6 +839,7 @@ impl WagonStepper {
         match self {
             WagonStepper::Rigid(n) => n.v(),
             WagonStepper::Supported(s) => &s.v,
+            WagonStepper::RailHeads(s) => s.v(),
         }
     }
     /// The wagon's 48 accelerations.
@@ -841,6 +847,7 @@ impl WagonStepper {
         match self {
             WagonStepper::Rigid(n) => n.a(),
             WagonStepper::Supported(s) => &s.a,
+            WagonStepper::RailHeads(s) => s.a(),
         }
     }
     /// The integrator settings.
@@ -848,6 +855,7 @@ impl WagonStepper {
         match self {
             WagonStepper::Rigid(n) => n.settings(),
             WagonStepper::Supported(s) => s.newmark.settings(),
+            WagonStepper::RailHeads(s) => s.newmark().settings(),
         }
     }
     /// Counters of steps, iterations and factorisations.
@@ -855,6 +863,7 @@ impl WagonStepper {
         match self {
             WagonStepper::Rigid(n) => n.statistics(),
             WagonStepper::Supported(s) => s.newmark.statistics(),
+            WagonStepper::RailHeads(s) => s.newmark().statistics(),
         }
     }
     /// Sets the counters to zero.
@@ -862,6 +871,7 @@ impl WagonStepper {
         match self {
             WagonStepper::Rigid(n) => n.reset_statistics(),
             WagonStepper::Supported(s) => s.newmark.reset_statistics(),
+            WagonStepper::RailHeads(s) => s.reset_statistics(),
         }
     }
     /// The wagon's part of the last iterate of the last step that failed to converge (`time`
@@ -869,30 +879,21 @@ impl WagonStepper {
     pub fn failed_iterate(&self) -> FailedIterate<N_DOF> {
         match self {
             WagonStepper::Rigid(n) => *n.failed_iterate(),
-            WagonStepper::Supported(s) => {
-                let f = s.newmark.failed_iterate();
-                FailedIterate {
-                    time: f.time,
-                    step: f.step,
-                    q: head(&f.q),
-                    v: head(&f.v),
-                    a: head(&f.a),
-                    da: head(&f.da),
-                }
-            }
+            WagonStepper::Supported(s) => head_of_failed(s.newmark.failed_iterate()),
+            WagonStepper::RailHeads(s) => head_of_failed(s.newmark().failed_iterate()),
         }
     }
     /// The lumped track, if the rails give.
     pub fn track_support(&self) -> Option<&TrackSupport> {
         match self {
-            WagonStepper::Rigid(_) => None,
+            WagonStepper::Rigid(_) | WagonStepper::RailHeads(_) => None,
             WagonStepper::Supported(s) => Some(&s.support),
         }
     }
     /// The rail head under wheel (`wheelset`, `side`), zero on the rigid rail.
     pub fn rail_motion(&self, wheelset: usize, side: usize) -> RailMotion {
         match self {
-            WagonStepper::Rigid(_) => RailMotion::default(),
+            WagonStepper::Rigid(_) | WagonStepper::RailHeads(_) => RailMotion::default(),
             WagonStepper::Supported(s) => {
                 rail_motions(s.newmark.q(), s.newmark.v())[wheelset][side]
             }
@@ -901,7 +902,7 @@ impl WagonStepper {
     /// Vertical displacement of the sleeper under wheel (`wheelset`, `side`), m (0 when rigid).
     pub fn sleeper_z(&self, wheelset: usize, side: usize) -> f64 {
         match self {
-            WagonStepper::Rigid(_) => 0.0,
+            WagonStepper::Rigid(_) | WagonStepper::RailHeads(_) => 0.0,
             WagonStepper::Supported(s) => s.newmark.q()[track_dof(wheelset, side) + 1],
         }
     }
@@ -923,6 +924,7 @@ impl WagonStepper {
                 s.refresh();
                 result
             }
+            WagonStepper::RailHeads(s) => s.step_with_halving(wagon, target, depth),
         }
     }
     /// Replaces the wagon's 48 velocities at the present time by `v` (the track's are kept)
@@ -948,6 +950,7 @@ impl WagonStepper {
                 s.refresh();
                 result
             }
+            WagonStepper::RailHeads(s) => s.set_velocities(wagon, v),
         }
     }
     /// Appends the integrator's whole state ([`Newmark::write_state`]).
@@ -955,6 +958,7 @@ impl WagonStepper {
         match self {
             WagonStepper::Rigid(n) => n.write_state(out),
             WagonStepper::Supported(s) => s.newmark.write_state(out),
+            WagonStepper::RailHeads(s) => s.newmark().write_state(out),
         }
     }
     /// Restores a state written by [`Self::write_state`] of the same kind of stepper.
@@ -966,7 +970,29 @@ impl WagonStepper {
                 s.refresh();
                 Ok(())
             }
+            WagonStepper::RailHeads(s) => s.read_state(data),
         }
+    }
+
+    /// Puts the wagon's rail heads where the accepted state has them (the rail heads as
+    /// unknowns; the other steppers' wagons need nothing), before an evaluation outside a step.
+    pub fn place_rails(&self, wagon: &mut Wagon) {
+        if let WagonStepper::RailHeads(s) = self {
+            s.place_rails(wagon);
+        }
+    }
+}
+
+/// The wagon's part of an extended system's failed iterate.
+fn head_of_failed<const M: usize>(f: &FailedIterate<M>) -> FailedIterate<N_DOF> {
+    let part = |x: &Vector<M>| x.fixed_rows::<N_DOF>(0).into_owned();
+    FailedIterate {
+        time: f.time,
+        step: f.step,
+        q: part(&f.q),
+        v: part(&f.v),
+        a: part(&f.a),
+        da: part(&f.da),
     }
 }
 

@@ -471,6 +471,10 @@ pub struct Wagon {
     rail_motion: Option<RailMotions>,
     /// Contact evaluations made by the rail deflection solves (a cost counter, not state).
     rail_solve_evaluations: u64,
+    /// Rail head deflections under the wheels (`[wheelset][side]`, m) when they are the
+    /// integrator's unknowns (rail_heads.rs), set by that system before each evaluation;
+    /// `None`: the deflection solve of `flexible_wheel_contact` finds them.
+    rail_deflection: Option<[[f64; 2]; N_WHEELSETS]>,
     /// Distance of each wheelset behind the leading one along the track, m (0 for wheelset 1).
     wheelset_lag: [f64; N_WHEELSETS],
     /// The partner's inputs (docs/coupling.md) and how the wagon uses them.
@@ -727,6 +731,7 @@ impl Wagon {
             rail_history: [[0.0; 2]; N_WHEELSETS],
             rail_history_time: f64::NAN,
             rail_motion: None,
+            rail_deflection: None,
             rail_solve_evaluations: 0,
             wheelset_lag,
             coupling: Coupling::new(run.speed, g),
@@ -1301,6 +1306,9 @@ impl Wagon {
                         &mut force,
                         &mut moment,
                     )
+                } else if let Some(deflection) = self.rail_deflection {
+                    let y = deflection[i][s];
+                    self.wheel_contact(i, side, rail, y, &omega_total, &mut force, &mut moment)
                 } else if self.rail_lateral_stiffness > 0.0 {
                     // The rail head's damper over the step from the last accepted state
                     // (backward Euler): c (y - y_n) / (t - t_n) adds a stiffness c / h.
@@ -1461,6 +1469,46 @@ impl Wagon {
                 self.rail_history[i][s] = self.wheel[i][s].rail_y;
             }
         }
+        self.rail_history_time = t;
+    }
+
+    /// Places the rail heads under the wheels at the given lateral deflections (`[wheelset]
+    /// [side]`, m, track y) for the evaluations that follow: the rail heads as the integrator's
+    /// unknowns (rail_heads.rs); `None` restores the deflection solve.
+    pub fn set_rail_deflection(&mut self, deflection: Option<[[f64; 2]; N_WHEELSETS]>) {
+        self.rail_deflection = deflection;
+    }
+
+    /// The rail head's force balance under wheel (`wheelset`, `side`) at the last evaluation
+    /// (time `t`), N: `g(y_r) = k_r y_r + c_r (y_r - y_n) / (t - t_n) + F_y`, the function whose
+    /// root `flexible_wheel_contact` finds (its damper by backward Euler from the accepted
+    /// deflection y_n at t_n). `nominal_step` (s) stands in for t - t_n at the accepted time
+    /// itself (where the solve holds the rail; only the initial acceleration evaluates there,
+    /// and it does not use this row), so the matrices evaluated there suit the steps after.
+    /// With no history yet the rail is the massless spring's static equilibrium.
+    pub fn rail_head_residual(
+        &self,
+        t: f64,
+        wheelset: usize,
+        side: usize,
+        nominal_step: f64,
+    ) -> f64 {
+        let wheel = &self.wheel[wheelset][side];
+        let y = wheel.rail_y;
+        let h = t - self.rail_history_time;
+        let damper = if h.is_nan() {
+            0.0
+        } else {
+            let h = if h > 0.0 { h } else { nominal_step };
+            self.rail_lateral_damping / h * (y - self.rail_history[wheelset][side])
+        };
+        self.rail_lateral_stiffness * y + damper + wheel.force.y
+    }
+
+    /// Takes `deflection` (`[wheelset][side]`, m) as the rail heads' accepted state at time `t`
+    /// (the rail heads as the integrator's unknowns, rail_heads.rs).
+    pub fn accept_rail_deflection(&mut self, t: f64, deflection: &[[f64; 2]; N_WHEELSETS]) {
+        self.rail_history = *deflection;
         self.rail_history_time = t;
     }
 
@@ -1809,7 +1857,7 @@ impl SecondOrderSystem<N_DOF> for Wagon {
         self.residual(t, q, v, a, &mut r0);
     }
 
-    fn step_accepted(&mut self, t: f64) {
+    fn step_accepted(&mut self, t: f64, _q: &Dofs) {
         self.accept_rail_state(t);
     }
 
