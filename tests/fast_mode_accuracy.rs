@@ -308,11 +308,12 @@ fn maxima_failures(failures: &[String]) -> Vec<String> {
 }
 
 #[test]
-fn the_switching_damping_newton_iteration_is_the_default() {
-    // It holds the comparison below (docs/performance.md, session 10) with fewer residuals
-    // than `newton_mode` 5 (the default of session 9, which holds it too), so it is the
-    // default.
-    assert_eq!(Parameters::default().newton_mode, NEWTON_SWITCHING);
+fn the_rail_head_newton_iteration_is_the_default() {
+    // `newton_mode` 6 holds the comparison below (docs/performance.md, session 10) with fewer
+    // residuals than 5 (the default of session 9, which holds it too); 7 is 6 on the rigid
+    // rail, bit for bit (tests/rail_flexibility.rs), and on the flexible rail holds the same
+    // comparison at less than half the cost (session 11), so it is the default.
+    assert_eq!(Parameters::default().newton_mode, NEWTON_RAIL_HEADS);
 }
 
 #[test]

@@ -13,7 +13,9 @@ use railwagon::model::contact::{ContactGeometry, WheelRailContact};
 use railwagon::model::creep::CreepSolver;
 use railwagon::model::newmark::{Newmark, NewmarkSettings};
 use railwagon::model::profile::{RailProfile, WheelProfile};
-use railwagon::model::simulation::{Parameters, Simulation, StepOutcome};
+use railwagon::model::simulation::{
+    Parameters, Simulation, StepOutcome, NEWTON_RAIL_HEADS, NEWTON_SWITCHING,
+};
 use railwagon::model::track::{RailIrregularity, Track, TrackSpec};
 use railwagon::model::vehicle::VehicleParameters;
 use railwagon::model::wagon::{wheelset_dof, RunParameters, Wagon, N_DOF};
@@ -215,9 +217,12 @@ fn flexible_rail_converges_and_softens_a_flange_impact() {
 fn flexible_rail_simulation_saves_and_restores_rail_y() {
     // The FMU path: rail_lateral_stiffness reaches the wagon, rail_y is output, and a restored
     // state continues bit for bit (rail_y is in the saved wheel forces).
+    // The deflection solve inside each residual (`newton_mode` 6; 7 makes the deflections
+    // Newton unknowns, `rail_heads_as_newton_unknowns_balance_the_rail_head`).
     let parameters = Parameters {
         speed: 80.0,
         rail_lateral_stiffness: RAIL_STIFFNESS,
+        newton_mode: NEWTON_SWITCHING,
         ..Parameters::default()
     };
     let mut a = Simulation::new(&parameters, &resources()).expect("simulation");
@@ -253,6 +258,98 @@ fn flexible_rail_simulation_saves_and_restores_rail_y() {
     let o = a.outputs();
     assert!(o.wheel.iter().flatten().any(|w| w.rail_y.abs() > 1e-6));
     assert!(a.wagon().rail_solve_evaluations() > 0);
+}
+
+#[test]
+fn rail_heads_as_newton_unknowns_balance_the_rail_head() {
+    // `newton_mode` 7 (the default): the eight deflections are coordinates of the iteration,
+    // which makes no deflection solve. The outputs are the forces of a step's last residual,
+    // one correction before its accepted state, so they balance the rail head,
+    // k_r y + c_r (y - y_n) / h = Q, to that residual's rail row: the bounded test accepts
+    // it up to its predicted tolerance over the contraction bound, 3.3 N / 0.02 = 165 N
+    // (simulation.rs); measured here about 0.1 N.
+    let parameters = Parameters {
+        speed: 80.0,
+        rail_lateral_stiffness: RAIL_STIFFNESS,
+        ..Parameters::default()
+    };
+    assert_eq!(parameters.newton_mode, NEWTON_RAIL_HEADS);
+    let mut a = Simulation::new(&parameters, &resources()).expect("simulation");
+    // The start's static equilibrium is the deflection solve's; the steps make none.
+    let at_start = a.wagon().rail_solve_evaluations();
+    a.do_step(0.3).unwrap();
+    let h = parameters.internal_step;
+    let before: Vec<f64> = a
+        .outputs()
+        .wheel
+        .iter()
+        .flatten()
+        .map(|w| w.rail_y)
+        .collect();
+    let previous = *a.stepper().q();
+    a.do_step(h).unwrap();
+    assert_eq!(a.wagon().rail_solve_evaluations(), at_start);
+    let c = a.wagon().rail_lateral_damping();
+    let o = a.outputs();
+    let mut worst = 0.0f64;
+    for (w0, w) in before.iter().zip(o.wheel.iter().flatten()) {
+        let balance = w.rail_y * RAIL_STIFFNESS + c * (w.rail_y - w0) / h - w.lateral;
+        worst = worst.max(balance.abs());
+    }
+    println!("largest rail head imbalance of the outputs: {worst:.3} N");
+    assert!(worst < 165.0, "{worst} N");
+    assert!(o.wheel.iter().flatten().any(|w| w.rail_y.abs() > 1e-6));
+    assert!(previous != *a.stepper().q());
+    // The same equations as the deflection solve: over 0.3 s the outputs agree with mode 6's.
+    let mut nested = Simulation::new(
+        &Parameters {
+            newton_mode: NEWTON_SWITCHING,
+            ..parameters.clone()
+        },
+        &resources(),
+    )
+    .expect("simulation");
+    nested.do_step(0.3 + h).unwrap();
+    for (x, y) in o
+        .wheel
+        .iter()
+        .flatten()
+        .zip(nested.outputs().wheel.iter().flatten())
+    {
+        assert!(
+            (x.rail_y - y.rail_y).abs() < 1e-8,
+            "{} {} m",
+            x.rail_y,
+            y.rail_y
+        );
+        assert!(
+            (x.lateral - y.lateral).abs() < 10.0,
+            "{} {} N",
+            x.lateral,
+            y.lateral
+        );
+    }
+}
+
+#[test]
+fn rigid_rail_newton_modes_6_and_7_are_the_same_bit_for_bit() {
+    // On the rigid rail `newton_mode` 7 takes mode 6's 48-DOF stepper: the same bits.
+    let run = |newton_mode| {
+        let mut s = Simulation::new(
+            &Parameters {
+                newton_mode,
+                grade: 4,
+                ..Parameters::default()
+            },
+            &resources(),
+        )
+        .expect("simulation");
+        s.do_step(0.2).unwrap();
+        (state_hash(&s), s.outputs().clone())
+    };
+    let (six, seven) = (run(NEWTON_SWITCHING), run(NEWTON_RAIL_HEADS));
+    assert_eq!(six.0, seven.0);
+    assert_eq!(six.1, seven.1);
 }
 
 #[test]

@@ -9,7 +9,7 @@ use common::state_hash;
 
 use std::path::PathBuf;
 
-use railwagon::model::simulation::{Parameters, Simulation, TRACK_LUMPED};
+use railwagon::model::simulation::{Parameters, Simulation, NEWTON_RAIL_HEADS, TRACK_LUMPED};
 
 fn resources() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("resources")
@@ -48,6 +48,19 @@ fn flexible_rail_and_coherent_track() {
         rail_lateral_stiffness: 3e7,
         rail_irregularity: 3,
         speed: 60.0,
+        ..Parameters::default()
+    });
+}
+
+#[test]
+fn flexible_rail_with_its_rail_heads_as_newton_unknowns() {
+    // newton_mode 7: the rail heads are coordinates of the 56-DOF stepper, and the damper's
+    // history is the accepted state's (restored from the stepper, not from the wheel forces).
+    continues_bit_for_bit_after_restoring_into_a_later_state(Parameters {
+        rail_lateral_stiffness: 3e7,
+        rail_irregularity: 3,
+        speed: 60.0,
+        newton_mode: NEWTON_RAIL_HEADS,
         ..Parameters::default()
     });
 }

@@ -214,9 +214,13 @@ impl RailHeadStepper {
     }
 
     /// Puts the wagon's rail heads where the accepted state has them, for evaluations of the
-    /// wagon outside a step (outputs, inputs applied between steps).
+    /// wagon outside a step (outputs, inputs applied between steps), with the damper's history
+    /// there (a restored state's wheel forces hold the last residual's deflections, one
+    /// correction before the accepted ones).
     pub fn place_rails(&self, wagon: &mut Wagon) {
-        wagon.set_rail_deflection(Some(rail_deflections(self.newmark.q())));
+        let deflection = rail_deflections(self.newmark.q());
+        wagon.set_rail_deflection(Some(deflection));
+        wagon.accept_rail_deflection(self.newmark.time(), &deflection);
     }
 
     /// The 56-DOF Newmark stepper.

@@ -122,7 +122,8 @@ pub const NEWTON_SWITCHING: i32 = 6;
 /// (`rail_lateral_stiffness` > 0), the eight rail head deflections as unknowns of the Newton
 /// iteration instead of a deflection solve inside every residual (rail_heads.rs): the same
 /// equations, one contact evaluation per wheel and residual instead of 3.3. On the rigid rail
-/// and the lumped track it is mode 6, bit for bit.
+/// and the lumped track it is mode 6, bit for bit. The default since session 11: on the
+/// flexible rail it holds the accuracy table within 0.04 % (docs/performance.md).
 pub const NEWTON_RAIL_HEADS: i32 = 7;
 /// The bounded test's contraction bound of `newton_mode` 6: the true rates of the steps it
 /// accepted on the study cases, with the switching elements carried, were 0.001 in the median
@@ -288,7 +289,7 @@ impl Default for Parameters {
             track_model: TRACK_RIGID,
             track_support_file: "track/ballasted_uic60.txt".to_string(),
             rail_inclination: 0.05,
-            newton_mode: NEWTON_SWITCHING,
+            newton_mode: NEWTON_RAIL_HEADS,
             start_position: 0.0,
         }
     }
