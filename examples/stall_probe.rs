@@ -1,5 +1,5 @@
 //! Runs one case and reports how it ends (a probe for integrator failures; docs/wagon.md).
-//! `cargo run --release --example stall_probe -- speed grade irregularity k_r seconds [seed mu incl normal comm]`
+//! `cargo run --release --example stall_probe -- speed grade irregularity k_r seconds [seed mu incl normal comm newton_mode]`
 
 use std::path::PathBuf;
 
@@ -19,6 +19,7 @@ fn main() {
         seed: get(5, 1.0) as i32,
         mu: get(6, 0.5),
         normal_contact: get(8, 1.0) as i32,
+        newton_mode: get(10, f64::from(Parameters::default().newton_mode)) as i32,
         ..Parameters::default()
     };
     let seconds = get(4, 2.0);

@@ -17,6 +17,7 @@ use railwagon::model::simulation::{
     Parameters, Simulation, StepOutcome, NEWTON_RAIL_HEADS, NEWTON_SWITCHING,
 };
 use railwagon::model::track::{RailIrregularity, Track, TrackSpec};
+use railwagon::model::track_support::WagonStepper;
 use railwagon::model::vehicle::VehicleParameters;
 use railwagon::model::wagon::{wheelset_dof, RunParameters, Wagon, N_DOF};
 
@@ -329,6 +330,35 @@ fn rail_heads_as_newton_unknowns_balance_the_rail_head() {
             y.lateral
         );
     }
+}
+
+#[test]
+fn a_step_the_rail_head_iteration_cannot_converge_is_taken_with_the_solve() {
+    // Grade 1 dissimilar at 100 m/s on a stiff rail (3e8 N/m, the sensitivity study's): at
+    // t = 1.1413 s a patch of wheelset 4 appears and vanishes between iterates and the
+    // iteration with the rail heads as unknowns cycles (a 9 kN residual, even in steps of
+    // h / 8); the step is retaken with the deflection solve, as `newton_mode` 6 would, and
+    // the run goes on (found by `flexibility_sensitivity`; `examples/stall_probe 100 1 2 3e8`).
+    let parameters = Parameters {
+        speed: 100.0,
+        rail_lateral_stiffness: 3e8,
+        ..Parameters::default()
+    };
+    let mut s = Simulation::new(&parameters, &resources()).expect("simulation");
+    let h = parameters.internal_step;
+    for _ in 0..11_500 {
+        s.do_step(h).expect("step");
+    }
+    let WagonStepper::RailHeads(stepper) = s.stepper() else {
+        panic!("newton_mode 7 on a flexible rail runs the 56-DOF stepper");
+    };
+    assert!(stepper.nested_steps() >= 1, "{}", stepper.nested_steps());
+    assert!(s
+        .outputs()
+        .wheel
+        .iter()
+        .flatten()
+        .all(|w| w.rail_y.is_finite()));
 }
 
 #[test]

@@ -163,6 +163,8 @@ impl SecondOrderSystem<N_RAIL_HEAD_DOF> for RailHeadWagon<'_> {
 pub struct RailHeadStepper {
     /// Boxed: its 56 x 56 matrices (25 kB each) stay off the stack.
     newmark: Box<Newmark<N_RAIL_HEAD_DOF>>,
+    /// Steps taken with the deflection solve (a counter, not state).
+    nested_steps: u64,
     q: Dofs,
     v: Dofs,
     a: Dofs,
@@ -198,6 +200,7 @@ impl RailHeadStepper {
         );
         let mut stepper = RailHeadStepper {
             newmark,
+            nested_steps: 0,
             q: Dofs::zeros(),
             v: Dofs::zeros(),
             a: Dofs::zeros(),
@@ -241,6 +244,13 @@ impl RailHeadStepper {
 
     /// Steps to `target` as [`Newmark::step_with_halving`]; the wagon's rail heads are left at
     /// the accepted state's (also after a failure: the state stays the last accepted one).
+    ///
+    /// Where the iteration does not converge even in the halved steps (a contact patch that
+    /// appears and vanishes between iterates under a stiff rail, k_r = 3e8 N/m at 100 m/s: the
+    /// Newton iteration cycles between the two), the step is taken once more with the
+    /// deflections solved inside every residual (the bracketing solve, `newton_mode` 6's), from
+    /// the last accepted state with its consistent acceleration; the stepper continues from its
+    /// end, its predictor history restarted ([`Self::nested_steps`] counts these steps).
     pub fn step_with_halving(
         &mut self,
         wagon: &mut Wagon,
@@ -252,10 +262,67 @@ impl RailHeadStepper {
             wagon,
             nominal_step,
         };
-        let result = self.newmark.step_with_halving(&mut system, target, depth);
+        let mut result = self.newmark.step_with_halving(&mut system, target, depth);
+        let wagon = system.wagon;
+        if let Err(NewmarkError::NotConverged { .. } | NewmarkError::NonFinite { .. }) = result {
+            result = self.nested_step(wagon, target, depth);
+        }
         self.refresh();
-        self.place_rails(system.wagon);
+        self.place_rails(wagon);
         result
+    }
+
+    /// The step to `target` with the deflection solve inside the residual, from the last
+    /// accepted state (see [`Self::step_with_halving`]); on success the stepper takes its end.
+    fn nested_step(
+        &mut self,
+        wagon: &mut Wagon,
+        target: f64,
+        depth: u32,
+    ) -> Result<(), NewmarkError> {
+        let (t0, q, v) = (self.newmark.time(), *self.newmark.q(), *self.newmark.v());
+        let before = rail_deflections(&q);
+        wagon.set_rail_deflection(None);
+        wagon.accept_rail_deflection(t0, &before);
+        let settings = *self.newmark.settings();
+        let nested = Newmark::<N_DOF>::new(settings, wagon, t0, &head(&q), &head(&v)).and_then(
+            |mut nested| {
+                nested.step_with_halving(wagon, target, depth)?;
+                Ok(nested)
+            },
+        );
+        let nested = match nested {
+            Ok(n) => n,
+            Err(e) => {
+                // The state stays the last accepted one, its rail heads' history with it.
+                wagon.accept_rail_deflection(t0, &before);
+                return Err(e);
+            }
+        };
+        self.nested_steps += 1;
+        let t = nested.time();
+        let (mut q1, mut v1) = (RailHeadDofs::zeros(), RailHeadDofs::zeros());
+        q1.fixed_rows_mut::<N_DOF>(0).copy_from(nested.q());
+        v1.fixed_rows_mut::<N_DOF>(0).copy_from(nested.v());
+        for (i, wheelset) in wagon.wheel_forces().iter().enumerate() {
+            for (s, wheel) in wheelset.iter().enumerate() {
+                let k = rail_head_dof(i, s);
+                q1[k] = wheel.rail_y / RAIL_HEAD_UNIT;
+                v1[k] = (q1[k] - q[k]) / (t - t0);
+            }
+        }
+        let nominal_step = settings.step;
+        let mut system = RailHeadWagon {
+            wagon,
+            nominal_step,
+        };
+        self.newmark.set_state(&mut system, t, &q1, &v1)
+    }
+
+    /// Steps taken with the deflection solve where the iteration with the rail heads as
+    /// unknowns did not converge (see [`Self::step_with_halving`]).
+    pub fn nested_steps(&self) -> u64 {
+        self.nested_steps
     }
 
     /// Replaces the wagon's 48 velocities at the present time by `v` (the rail heads' are kept)
