@@ -25,20 +25,26 @@ def test_rigid_default_has_no_rail_deflection(fmu_path, md):
         assert np.all(r[name] == 0.0), name
 
 
-def test_flexible_rail_carries_q_on_its_spring_and_damper(fmu_path):
+@pytest.mark.parametrize("newton_mode, atol", [(6, 1e-2), (7, 2.0)])
+def test_flexible_rail_carries_q_on_its_spring_and_damper(fmu_path, newton_mode, atol):
     k = 3e7
     # RAIL_LATERAL_DAMPING of wagon.rs (docs/wagon.md): the published fastener damping
     # 5e4 N s/m carried through the beam on a Winkler foundation, 8e4 N s/m per wheel.
     c = 8e4
     h = 1e-4
     r = simulate_fmu(fmu_path, stop_time=0.05, output_interval=h,
-                     start_values={"speed": 80.0, "rail_lateral_stiffness": k},
+                     start_values={"speed": 80.0, "rail_lateral_stiffness": k,
+                                   "newton_mode": newton_mode},
                      output=RAIL_Y + Q)
     for y, q in zip(RAIL_Y, Q):
         # rail_y is outwards positive like Q; at every internal step (the output interval)
-        # k y + c (y - y_prev) / h = Q, backward Euler's damper, to the solve's 1e-6 N.
+        # k y + c (y - y_prev) / h = Q, backward Euler's damper. newton_mode 6 solves it inside
+        # every residual to 1e-6 N; 7 (the default) makes y a Newton unknown, and the outputs
+        # are a step's last residual, one correction before its accepted state (from which
+        # the next step's damper starts): they balance to that correction, 0.53 N at most
+        # here (docs/wagon.md, "The rail heads as Newton unknowns").
         yv = r[y]
-        np.testing.assert_allclose(k * yv[1:] + c * np.diff(yv) / h, r[q][1:], atol=1e-2)
+        np.testing.assert_allclose(k * yv[1:] + c * np.diff(yv) / h, r[q][1:], atol=atol)
     assert max(np.abs(r[y]).max() for y in RAIL_Y) > 1e-6
 
 
