@@ -40,10 +40,10 @@ use super::{
     batch, hertz_shape, hertz_stiffness, ContactPatch, Frame, HertzTable, Patches,
     WheelRailContact, WheelTable, MAX_PATCHES, MIN_CURVATURE,
 };
-
-pub(super) mod window;
 use crate::model::contact::WheelsetPose;
 use crate::model::profile::Side;
+
+pub(super) mod window;
 
 /// Largest strip length along the wheel profile's arc, m.
 const STRIP_ARC: f64 = 0.5e-3;
