@@ -242,6 +242,20 @@ pub struct SwitchingDamping<const N: usize> {
     pub slopes: [f64; MAX_SWITCHING],
 }
 
+impl<const N: usize> SwitchingDamping<N> {
+    /// The same elements in a larger system whose first N coordinates are these (the wagon's
+    /// in its extended systems: the lumped track, the rail heads as unknowns); their rates do
+    /// not involve the others.
+    pub fn embed_into<const M: usize>(&self, out: &mut SwitchingDamping<M>) {
+        out.count = self.count;
+        out.slopes = self.slopes;
+        for (row, own_row) in out.rows.iter_mut().zip(&self.rows) {
+            row.fill(0.0);
+            row.fixed_rows_mut::<N>(0).copy_from(own_row);
+        }
+    }
+}
+
 impl<const N: usize> Default for SwitchingDamping<N> {
     fn default() -> Self {
         SwitchingDamping {

@@ -141,12 +141,7 @@ impl SecondOrderSystem<N_RAIL_HEAD_DOF> for RailHeadWagon<'_> {
         self.wagon.set_rail_deflection(Some(rail_deflections(q)));
         self.wagon
             .switching_damping(t, &head(q), &head(v), &head(a), &mut own);
-        out.count = own.count;
-        out.slopes = own.slopes;
-        for (row, own_row) in out.rows.iter_mut().zip(&own.rows) {
-            row.fill(0.0);
-            row.fixed_rows_mut::<N_DOF>(0).copy_from(own_row);
-        }
+        own.embed_into(out);
         // Leave the whole scratch describing (t, q, v, a).
         let mut r = RailHeadDofs::zeros();
         self.residual(t, q, v, a, &mut r);
