@@ -239,10 +239,14 @@ pub(super) fn envelope_block(
 }
 
 impl WheelRailContact {
-    /// The gaps of wheel samples `from .. from + out.len()` (at most `LANES`) as the scan
-    /// computes them: envelope over the linear rail, +inf where the wheel cannot touch.
+    /// The envelope points (u, z) of wheel samples `from .. from + LANES` in frame `f`, and
+    /// which of them can touch: what the node gaps below are made of.
     #[inline(always)]
-    pub(super) fn node_gaps(&self, f: &Frame, rail_z: f64, from: usize, out: &mut [f64]) {
+    fn node_envelope(
+        &self,
+        f: &Frame,
+        from: usize,
+    ) -> ([f64; LANES], [f64; LANES], &[bool; LANES]) {
         let l = &self.lanes;
         let (eta, r, dr) = (
             block(&l.eta, from),
@@ -253,7 +257,15 @@ impl WheelRailContact {
             #[inline(always)]
             || envelope_block(f, eta, r, dr),
         );
-        let ok = block(&l.contactable, from);
+        (u, z, block(&l.contactable, from))
+    }
+
+    /// The gaps of wheel samples `from .. from + out.len()` (at most `LANES`) as the scan
+    /// computes them: envelope over the linear rail, +inf where the wheel cannot touch.
+    #[inline(always)]
+    pub(super) fn node_gaps(&self, f: &Frame, rail_z: f64, from: usize, out: &mut [f64]) {
+        let l = &self.lanes;
+        let (u, z, ok) = self.node_envelope(f, from);
         for (j, o) in out.iter_mut().enumerate().take(LANES) {
             let gap = z[j] - l.height_linear(u[j]) - rail_z;
             *o = if ok[j] { gap } else { f64::INFINITY };
@@ -273,16 +285,7 @@ impl WheelRailContact {
         near: &mut [f64],
     ) {
         let l = &self.lanes;
-        let (eta, r, dr) = (
-            block(&l.eta, from),
-            block(&l.radius, from),
-            block(&l.radius_slope, from),
-        );
-        let (u, z) = crate::simd::dispatch(
-            #[inline(always)]
-            || envelope_block(f, eta, r, dr),
-        );
-        let ok = block(&l.contactable, from);
+        let (u, z, ok) = self.node_envelope(f, from);
         for (j, (o, s)) in out.iter_mut().zip(near.iter_mut()).enumerate().take(LANES) {
             let gap = z[j] - l.height_linear(u[j]) - rail_z;
             *o = if ok[j] { gap } else { f64::INFINITY };
