@@ -51,15 +51,17 @@ fn main() {
     let mut sim = Simulation::new(&p, &resources).expect("simulation");
     let h = p.internal_step;
     let n = (distance / speed / h).round() as usize;
-    let mut peak = 0.0f64;
+    let (mut peak, mut peak_at, mut peak_wheel) = (0.0f64, 0.0, 0);
     let c0 = thread_cpu_seconds();
     for _ in 0..n {
         match sim.do_step(h) {
             Ok(StepOutcome::Continue) => {}
             other => panic!("{other:?}"),
         }
-        for w in sim.outputs().wheel.iter().flatten() {
-            peak = peak.max(w.normal);
+        for (k, w) in sim.outputs().wheel.iter().flatten().enumerate() {
+            if w.normal > peak {
+                (peak, peak_at, peak_wheel) = (w.normal, sim.time(), k);
+            }
         }
     }
     let cpu = thread_cpu_seconds() - c0;
@@ -86,6 +88,11 @@ fn main() {
     println!(
         "state fingerprint {bits:016x}, peak N bits {:016x}",
         peak.to_bits()
+    );
+    println!(
+        "peak N at t = {peak_at:.4} s on wheel {peak_wheel} (wheelset {}, {})",
+        peak_wheel / 2 + 1,
+        if peak_wheel % 2 == 0 { "left" } else { "right" }
     );
     println!(
         "{speed} g{grade} i{irr} mode {mode}: qp {:.6} dp {:.6} sqp {:.6} N {:.4} az {:.6} ay {:.6} trips {} | res/step {:.4} us/step {:.1}",

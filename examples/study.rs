@@ -9,7 +9,7 @@
 //! (`-` for a default; rail_lateral_stiffness in N/m, 0 = the paper's rigid rail; spectrum_unit 1
 //! cycles/m (default) or 2 rad/m; irregularities default 1,2, 3 is the coherent track)
 //!
-//! `cargo run --example study -- trace <speed> <grade> <irregularity> <wheelset> <side> <t0> <t1>`
+//! `cargo run --example study -- trace <speed> <grade> <irregularity> <wheelset> <side> <t0> <t1> [normal_contact] [newton_mode]`
 //! prints one line per internal step in [t0, t1] s for one wheel: normal force, P, Q, Q/P,
 //! number of contact patches, contact angle of the largest patch, wheelset y and yaw: to look at
 //! a Q/P spike step by step.
@@ -231,12 +231,15 @@ fn trace(args: &[String]) {
     let (wheelset, side) = (f(3, 0.0) as usize % 4, f(4, 0.0) as usize % 2);
     let (t0, t1) = (f(5, 0.0), f(6, 1.0));
     let resources = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("resources");
+    let defaults = Parameters::default();
     let parameters = Parameters {
         speed,
         grade,
         rail_irregularity: irregularity,
         seed: 1,
-        ..Parameters::default()
+        normal_contact: f(7, f64::from(defaults.normal_contact)) as i32,
+        newton_mode: f(8, f64::from(defaults.newton_mode)) as i32,
+        ..defaults
     };
     let mut sim = Simulation::new(&parameters, &resources).expect("simulation");
     let h = parameters.internal_step;
