@@ -1192,10 +1192,14 @@ impl WheelRailContact {
         }
         let mut side = 0i8;
         let mut x = 0.5 * (a + c);
+        // The gap at the last x: `gap_slope`'s is `gap_at`'s bit for bit (the same Hermite
+        // wheel, envelope and rail polynomial), so it is kept instead of evaluated again.
+        let mut gap = f64::NAN;
         for _ in 0..40 {
             let x_old = x;
             x = (c - dc * (c - a) / (dc - da)).clamp(a, c);
-            let (_, dx) = self.gap_slope(f, x, rail_z);
+            let (gx, dx) = self.gap_slope(f, x, rail_z);
+            gap = gx;
             if dx > 0.0 {
                 c = x;
                 dc = dx;
@@ -1216,7 +1220,7 @@ impl WheelRailContact {
                 break;
             }
         }
-        Some((x, self.gap_at(f, x, rail_z)))
+        Some((x, gap))
     }
 
     /// Minimum of the gap within one scan stride either side of sample `i`: Newton steps on
@@ -2247,8 +2251,8 @@ mod tests {
 
     #[test]
     fn gap_slope_is_the_derivative_of_the_gap() {
-        // The analytic d(gap)/ds equals the central difference of the gap (1 um step), away
-        // from the wheel table's nodes: with yaw the envelope uses dr/ds, whose derivative
+        // The gap of `gap_slope` is `gap_at`'s, and the analytic d(gap)/ds equals the central
+        // difference of the gap (1 um step), away from the wheel table's nodes: with yaw the envelope uses dr/ds, whose derivative
         // jumps at the nodes of the C1 Hermite wheel, so there the slope has a small step.
         let c = standard();
         for (y, yaw, roll) in [(3e-3, 0.0, 0.0), (8e-3, 0.02, 0.004), (-8e-3, -0.04, -0.01)] {
@@ -2268,7 +2272,8 @@ mod tests {
                     if g.abs() > 0.5 {
                         continue;
                     }
-                    assert!((g - c.gap_at(&f, s, 0.0)).abs() < 1e-12);
+                    // Bit for bit: `refine_slope` returns this gap for `gap_at`'s.
+                    assert_eq!(g.to_bits(), c.gap_at(&f, s, 0.0).to_bits(), "s {s}");
                     assert!(
                         (d - fd).abs() < 1e-3 * (1.0 + fd.abs()),
                         "s {s} y {y} {side:?}: {d} vs {fd}"
