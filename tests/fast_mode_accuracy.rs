@@ -30,6 +30,7 @@ use std::path::PathBuf;
 use railwagon::model::simulation::{
     Parameters, Simulation, StepOutcome, CREEP_FASTSIM, CREEP_FASTSIM_TABLE, NEWTON_BOUNDED,
     NEWTON_BOUNDED_LOAD, NEWTON_FAST, NEWTON_RAIL_HEADS, NEWTON_REFERENCE, NEWTON_SWITCHING,
+    NORMAL_HERTZ,
 };
 
 fn resources() -> PathBuf {
@@ -91,12 +92,32 @@ fn run_newton(
     distance: f64,
     mu: f64,
 ) -> Summary {
-    run_newton_on(0.0, newton_mode, speed, grade, irregularity, distance, mu)
+    run_newton_on(RIGID, newton_mode, speed, grade, irregularity, distance, mu)
 }
 
-/// [`run_newton`] on a rail of lateral stiffness `rail_lateral_stiffness` (0: rigid).
-fn run_newton_on(
+/// What a Newton comparison runs on besides the default model: the rail's lateral stiffness
+/// (0: rigid) and the normal contact (`None`: the default, the strip contact).
+#[derive(Debug, Clone, Copy)]
+struct Model {
     rail_lateral_stiffness: f64,
+    normal_contact: Option<i32>,
+}
+
+/// The default model (rigid rail, strip contact).
+const RIGID: Model = Model {
+    rail_lateral_stiffness: 0.0,
+    normal_contact: None,
+};
+
+/// The paper's configuration: Hertz at the deepest point of each minimum on the rigid rail.
+const HERTZ: Model = Model {
+    rail_lateral_stiffness: 0.0,
+    normal_contact: Some(NORMAL_HERTZ),
+};
+
+/// [`run_newton`] on `model`.
+fn run_newton_on(
+    model: Model,
     newton_mode: i32,
     speed: f64,
     grade: i32,
@@ -104,10 +125,12 @@ fn run_newton_on(
     distance: f64,
     mu: f64,
 ) -> Summary {
+    let base = case(speed, grade, irregularity, mu);
     let parameters = Parameters {
         newton_mode,
-        rail_lateral_stiffness,
-        ..case(speed, grade, irregularity, mu)
+        rail_lateral_stiffness: model.rail_lateral_stiffness,
+        normal_contact: model.normal_contact.unwrap_or(base.normal_contact),
+        ..base
     };
     run_parameters(&parameters, distance)
 }
@@ -347,32 +370,37 @@ fn newton_table_against_the_reference(newton_mode: i32) {
 /// [`newton_table_against_the_reference`] over `grades` x similar, dissimilar x `speeds`; with
 /// `assert_maxima` false only the verdicts and first trip times are asserted (the maxima printed).
 fn newton_table_over(newton_mode: i32, grades: &[i32], speeds: &[f64], assert_maxima: bool) {
-    newton_table_on(0.0, newton_mode, grades, speeds, assert_maxima);
+    newton_table_on(RIGID, newton_mode, grades, speeds, assert_maxima, false);
 }
 
-/// [`newton_table_over`] on a rail of lateral stiffness `rail_lateral_stiffness`.
+/// [`newton_table_over`] on `model`; with `own_noise` a case also counts as chaotic where the
+/// compared iteration's own maxima move by more than 1 % when mu changes in its last bits.
 fn newton_table_on(
-    rail_lateral_stiffness: f64,
+    model: Model,
     newton_mode: i32,
     grades: &[i32],
     speeds: &[f64],
     assert_maxima: bool,
+    own_noise: bool,
 ) {
     let mut failures = Vec::new();
     let mut chaotic = Vec::new();
     for &grade in grades {
         for irregularity in [1, 2] {
             for &speed in speeds {
-                let run = |mode, mu| {
-                    let k_r = rail_lateral_stiffness;
-                    run_newton_on(k_r, mode, speed, grade, irregularity, 200.0, mu)
-                };
+                let run =
+                    |mode, mu| run_newton_on(model, mode, speed, grade, irregularity, 200.0, mu);
+                let perturbed_mu = 0.5 * (1.0 + 4.0 * f64::EPSILON);
                 let reference = run(NEWTON_REFERENCE, 0.5);
-                let compare = |summary: &Summary| {
-                    compare_summaries(summary, &reference, speed, grade, irregularity, 200.0)
+                let compare = |summary: &Summary, against: &Summary| {
+                    compare_summaries(summary, against, speed, grade, irregularity, 200.0)
                 };
-                let found = compare(&run(newton_mode, 0.5));
-                let noise = compare(&run(NEWTON_REFERENCE, 0.5 * (1.0 + 4.0 * f64::EPSILON)));
+                let fast = run(newton_mode, 0.5);
+                let found = compare(&fast, &reference);
+                let mut noise = compare(&run(NEWTON_REFERENCE, perturbed_mu), &reference);
+                if own_noise {
+                    noise.extend(compare(&run(newton_mode, perturbed_mu), &fast));
+                }
                 if assert_maxima && maxima_failures(&noise).is_empty() {
                     failures.extend(found);
                 } else {
@@ -475,8 +503,12 @@ fn switching_damping_newton_against_the_reference_over_every_grade() {
     );
 }
 
-/// The flexible rail of docs/wagon.md (a UIC60 rail on its fastenings, N/m per wheel).
-const FLEXIBLE_RAIL: f64 = 3.0e7;
+/// The flexible rail of docs/wagon.md (a UIC60 rail on its fastenings, 3e7 N/m per wheel),
+/// with the default contact.
+const FLEXIBLE_RAIL: Model = Model {
+    rail_lateral_stiffness: 3.0e7,
+    normal_contact: None,
+};
 
 #[test]
 fn rail_head_newton_keeps_maxima_and_verdicts_on_a_short_run() {
@@ -504,6 +536,7 @@ fn rail_head_newton_against_the_reference_over_the_study_cases() {
         &[1, 4],
         &[40.0, 100.0],
         true,
+        false,
     );
 }
 
@@ -518,6 +551,45 @@ fn switching_damping_newton_on_the_flexible_rail_over_the_study_cases() {
         NEWTON_SWITCHING,
         &[1, 4],
         &[40.0, 100.0],
+        true,
+        false,
+    );
+}
+
+#[test]
+fn hertz_default_keeps_maxima_and_verdicts_on_a_short_run() {
+    // The paper's configuration (Hertz at each minimum's deepest point, rigid rail): the
+    // default iteration with its vertex refinement of the contact search (`newton_mode` 7,
+    // `Refine::FromVertex`) against the reference iteration with the bracketed refinement
+    // (`newton_mode` 2): the benchmark's case, 100 m, maxima within 1 %, the same verdicts and
+    // first trip times (200 m measured: every maximum within 0.01 %; over the study cases within
+    // 0.1 % where round-off does not move them, docs/performance.md).
+    header_for("reference Newton iteration / newton_mode 7, Hertz");
+    let fast = run_newton_on(HERTZ, NEWTON_RAIL_HEADS, 40.0, 4, 2, 100.0, 0.5);
+    let reference = run_newton_on(HERTZ, NEWTON_REFERENCE, 40.0, 4, 2, 100.0, 0.5);
+    let failures = compare_summaries(&fast, &reference, 40.0, 4, 2, 100.0);
+    assert!(failures.is_empty(), "{failures:#?}");
+}
+
+#[test]
+#[ignore = "40 runs of 200 m with Hertz, a few minutes; scripts/accuracy-table"]
+fn hertz_default_against_the_reference_over_the_study_cases() {
+    // The table on the paper's configuration, with the rule of
+    // `newton_table_against_the_reference` and one more noise floor: a Hertz patch that jumps
+    // from the flange to its root (a 10-100 kN step of the normal force) makes the dissimilar
+    // cases' flange-impact maxima sensitive to the contact search's last digits, so a case is
+    // also chaotic where the default's own maxima move by more than 1 % with mu in its last
+    // bits (40 m/s grade 1 dissimilar: its peak N 275.5 kN, 131.6 kN so perturbed; the
+    // reference's is 115.7 kN, and 270.4 kN with its bracketed search's tolerance 1e-9 m
+    // instead of 1e-7 m, docs/performance.md, session 12). There only the verdicts and first
+    // trip times are asserted.
+    header_for("reference Newton iteration / newton_mode 7, Hertz");
+    newton_table_on(
+        HERTZ,
+        NEWTON_RAIL_HEADS,
+        &[1, 4],
+        &[40.0, 100.0],
+        true,
         true,
     );
 }

@@ -751,6 +751,23 @@ pub struct WheelRailContact {
     strips: strips::StripTable,
     /// The tables of the batched gap evaluation (`contact/batch.rs`).
     lanes: batch::Lanes,
+    /// How a sampled minimum is refined (`Refine::Bracketed` is the reference).
+    refine: Refine,
+}
+
+/// How a sampled local minimum of the gap is refined to the root of its slope.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Refine {
+    /// Illinois regula falsi on the analytic slope over the half-stride bracket on the side
+    /// of the lower neighbour, to 0.1 um in s (issue 5; the reference of issue 14).
+    Bracketed,
+    /// Newton from the vertex of the parabola through the three samples, with its curvature,
+    /// then secant steps on the analytic slope until the step is below 10 nm; the bracketed
+    /// search where a step leaves the samples' interval, the gap's curvature near the root is
+    /// not within a factor of two of the samples' mean, or the root is not on the bracketed
+    /// search's side (issue 14: a third of the slope evaluations; docs/contact.md).
+    #[default]
+    FromVertex,
 }
 
 /// A sampled local minimum is refined when its parabola estimate is below this, m: the
@@ -954,6 +971,7 @@ impl WheelRailContact {
             normal_model: NormalModel::Hertz,
             strips: strips::StripTable::default(),
             lanes: batch::Lanes::default(),
+            refine: Refine::default(),
         };
         c.lanes = batch::Lanes::new(&c.wheel, &c.rail, c.tape_offset);
         c.range = c.build_range_table();
@@ -1033,6 +1051,12 @@ impl WheelRailContact {
     /// The same contact with the normal problem solved by `model`.
     pub fn with_normal_model(mut self, model: NormalModel) -> Self {
         self.normal_model = model;
+        self
+    }
+
+    /// The same contact with its sampled minima refined by `refine`.
+    pub fn with_refine(mut self, refine: Refine) -> Self {
+        self.refine = refine;
         self
     }
 
@@ -1223,6 +1247,55 @@ impl WheelRailContact {
         Some((x, gap))
     }
 
+    /// Root of d(gap)/ds near the vertex of the parabola through the samples `s` (equally
+    /// spaced) with gaps `g`: a Newton step with the parabola's curvature, then secant steps
+    /// on the analytic slope, converged when a step is below 10 nm (the last step taken
+    /// without a further slope, so the result is within ~1e-12 m of the root where the
+    /// slope is smooth; the bracketed search's 0.1 um tolerance leaves it within ~1e-9 m).
+    /// `None` (the bracketed search decides) where the samples are not a convex parabola,
+    /// a step leaves [s0, s2] or a secant slope (the gap's curvature) is not within a factor
+    /// of two of the samples' mean curvature. About three slope evaluations and one gap where
+    /// the bracketed search takes 6.6 and one (issue 14; docs/contact.md).
+    fn refine_from_vertex(
+        &self,
+        f: &Frame,
+        s: [f64; 3],
+        g: [f64; 3],
+        rail_z: f64,
+    ) -> Option<(f64, f64)> {
+        let h = s[1] - s[0];
+        let d = g[0] - 2.0 * g[1] + g[2];
+        // Also NaN and infinite gaps (not contactable, no rail): None.
+        if !(d > 0.0 && d.is_finite()) || s[2] - s[1] != h {
+            return None;
+        }
+        let mean_rate = d / (h * h);
+        let mut slope_rate = mean_rate;
+        let mut x = s[1] + 0.5 * h * (g[0] - g[2]) / d;
+        let (_, mut dx) = self.gap_slope(f, x, rail_z);
+        for _ in 0..8 {
+            let step = -dx / slope_rate;
+            let next = x + step;
+            if !(next >= s[0] && next <= s[2]) {
+                return None;
+            }
+            if step.abs() < 1e-8 {
+                return Some((next, self.gap_at(f, next, rail_z)));
+            }
+            let (_, d_next) = self.gap_slope(f, next, rail_z);
+            slope_rate = (d_next - dx) / step;
+            // The gap's curvature near the root far from the samples' mean: the gap is not one
+            // parabola over the interval (a flat, wavy gap can hold two minima there), and
+            // which root the iteration finds would depend on the start.
+            if !(slope_rate > 0.5 * mean_rate && slope_rate < 2.0 * mean_rate) {
+                return None;
+            }
+            x = next;
+            dx = d_next;
+        }
+        None
+    }
+
     /// Minimum of the gap within one scan stride either side of sample `i`: Newton steps on
     /// g'(s) = 0 from the best of the three samples, g' and g'' by central differences
     /// (10 um), each step backtracked until the gap decreases, converged below 1 um;
@@ -1235,6 +1308,7 @@ impl WheelRailContact {
         stride: usize,
         known: [f64; 3],
         rail_z: f64,
+        method: Refine,
     ) -> (f64, f64) {
         let w = &self.wheel;
         let n = w.radius.len();
@@ -1259,6 +1333,16 @@ impl WheelRailContact {
         // First the root of the analytic slope on the side of the lower neighbour (the
         // minimum of a sampled local minimum lies there); Newton/golden as the fallback.
         let (lo, hi) = if fa < fc { (a, b) } else { (b, c) };
+        if method == Refine::FromVertex {
+            if let Some(found) = self.refine_from_vertex(f, [a, b, c], [fa, fb, fc], rail_z) {
+                // Where the gap is nearly flat (conformal contact at the flange root) there
+                // can be two roots 40 um apart within the samples' interval: only the one on
+                // the bracketed search's side is taken, so both find the same minimum.
+                if found.0 >= lo && found.0 <= hi {
+                    return found;
+                }
+            }
+        }
         if let Some(found) = self.refine_slope(f, lo, hi, rail_z) {
             return found;
         }
@@ -1601,7 +1685,7 @@ impl WheelRailContact {
             g1 = g;
         });
         for c in cands[..n_cands].iter_mut() {
-            let (s, gap) = self.refine(&f, c.index, stride, c.known, rail_z);
+            let (s, gap) = self.refine(&f, c.index, stride, c.known, rail_z, self.refine);
             c.s = s;
             c.gap = if gap.is_nan() { f64::INFINITY } else { gap };
         }
@@ -1679,12 +1763,16 @@ impl WheelRailContact {
         if best.0 == usize::MAX || best.1.is_nan() || best.1 >= 0.5 {
             return None;
         }
+        // The bracketed refinement whatever `self.refine`: the rigid contact, the conicity and
+        // the set-up's static equilibrium stay those of the reference, so the strip contact
+        // (which refines nothing per step) keeps its results bit for bit.
         let (s, gap) = self.refine(
             &f,
             best.0,
             SCAN_STRIDE,
             [f64::NAN, best.1, f64::NAN],
             rail_z,
+            Refine::Bracketed,
         );
         let p = self.describe(&f, s, gap.min(-1e-12));
         Some(GapPoint {
@@ -2176,6 +2264,89 @@ mod tests {
         }
         println!("range table: {compared} patches compared, {two} wheels with 2+ patches");
         assert!(compared > 2000 && two > 30, "{compared} {two}");
+    }
+
+    #[test]
+    fn vertex_refinement_finds_the_bracketed_minima() {
+        // `Refine::FromVertex` (the default) and `Refine::Bracketed` (the reference) solve the
+        // same equation, d(gap)/ds = 0 on the same side of the sampled minimum: over the poses
+        // of `range_table_scan_finds_the_full_scan_patches` they must give the same number of
+        // patches, each at the same place within the bracketed search's tolerance (0.1 um;
+        // the vertex refinement's 10-nm step criterion leaves it within ~1e-9 m of the root),
+        // and the Hertz force within 1e-4 of the reference's: the gap is stationary there (an error e in s
+        // moves it by g'' e^2 / 2), but the contact angle and the curvatures follow s; on the
+        // flange at 70 degrees the bracketed search stops 7.8e-8 m from the root (slope
+        // 1.5e-4), which moves the Hertz constant by 1.0e-5. The exception, counted and
+        // bounded: where the gap is flat (conformal contact at the flange root, 0.5 rad) it
+        // can have two minima within one sample interval, 40 um apart and 6e-8 m different in
+        // depth, and the two searches may converge to different ones (both to a slope below
+        // 1e-6); then the depths must agree within 1e-7 m.
+        let fast = standard();
+        let reference = standard().with_refine(Refine::Bracketed);
+        let (mut a, mut b) = (Patches::default(), Patches::default());
+        let (mut compared, mut flange, mut other_minimum) = (0, 0, 0);
+        let (mut largest_shift, mut largest_force) = (0.0f64, 0.0f64);
+        for iy in -40i32..=40 {
+            let y = iy as f64 * 0.35e-3;
+            for (k, yaw) in [-0.04, -0.013, 0.0, 0.007, 0.025, 0.04]
+                .into_iter()
+                .enumerate()
+            {
+                let Some((rest, _, _)) = fast.rigid_contact(y, yaw, 0.0, 0.0) else {
+                    continue;
+                };
+                for (m, depth) in [5e-6, 40e-6, 110e-6, 250e-6].into_iter().enumerate() {
+                    let droll = [-8e-3, -2.5e-3, 0.0, 3.1e-3, 8e-3]
+                        [(k + m + iy.unsigned_abs() as usize) % 5];
+                    let pose = WheelsetPose {
+                        z: rest.z - depth,
+                        roll: rest.roll + droll,
+                        ..rest
+                    };
+                    for side in [Side::Left, Side::Right] {
+                        fast.patches(side, &pose, 0.0, &mut a);
+                        reference.patches(side, &pose, 0.0, &mut b);
+                        assert_eq!(a.count, b.count, "{pose:?} {side:?}");
+                        let f = Frame::new(side, &pose);
+                        for (p, q) in a.as_slice().iter().zip(b.as_slice()) {
+                            let shift = (p.wheel_y - q.wheel_y).abs();
+                            let (_, slope_p) = fast.gap_slope(&f, p.wheel_y, 0.0);
+                            let (_, slope_q) = fast.gap_slope(&f, q.wheel_y, 0.0);
+                            let case =
+                                format!("{pose:?} {side:?} {p:?} {q:?} slopes {slope_p} {slope_q}");
+                            if shift > 1e-7 {
+                                let depth_p = p.penetration / p.contact_angle.cos();
+                                let depth_q = q.penetration / q.contact_angle.cos();
+                                assert!(
+                                    slope_p.abs().max(slope_q.abs()) <= 1e-6
+                                        && (depth_p - depth_q).abs() <= 1e-7,
+                                    "{case}"
+                                );
+                                other_minimum += 1;
+                                continue;
+                            }
+                            largest_shift = largest_shift.max(shift);
+                            let force = (p.hertz_force() - q.hertz_force()).abs()
+                                / q.hertz_force().max(1.0);
+                            largest_force = largest_force.max(force);
+                            assert!(force <= 1e-4, "{case}");
+                            flange += usize::from(p.contact_angle.abs() > 0.5);
+                        }
+                        compared += a.count;
+                    }
+                }
+            }
+        }
+        println!(
+            "vertex refinement: {compared} patches compared ({flange} on the flange), largest \
+             shift in s {largest_shift:.2e} m, of the force {largest_force:.2e}; \
+             {other_minimum} at another minimum of a flat gap"
+        );
+        assert!(compared > 2000 && flange > 100, "{compared} {flange}");
+        assert!(
+            other_minimum * 100 <= compared,
+            "{other_minimum} of {compared}"
+        );
     }
 
     #[test]
@@ -3053,12 +3224,14 @@ mod timing {
         let f = Frame::new(Side::Left, &pose);
         let g = c.min_gap(Side::Left, &pose, 0.0).unwrap();
         let i = ((g.wheel_y - c.wheel.s0) / c.wheel.ds).round() as usize;
-        println!(
-            "refine ns {}",
-            best(|| {
-                black_box(c.refine(&f, black_box(i), SCAN_STRIDE, [f64::NAN; 3], 0.0));
-            })
-        );
+        for method in [Refine::Bracketed, Refine::FromVertex] {
+            println!(
+                "refine ({method:?}) ns {}",
+                best(|| {
+                    black_box(c.refine(&f, black_box(i), SCAN_STRIDE, [f64::NAN; 3], 0.0, method));
+                })
+            );
+        }
         println!(
             "gap_at ns {}",
             best(|| {

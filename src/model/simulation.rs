@@ -18,7 +18,7 @@ use std::sync::Arc;
 use crate::model::alignment::{cant_deficiency, Alignment, CurveDesign};
 use crate::model::assess::{AssessInput, Assessment, AssessmentSettings, WheelInput};
 use crate::model::bodies::{PITCH, ROLL, X, Y, YAW, Z};
-use crate::model::contact::{ContactGeometry, NormalModel, WheelRailContact, WheelsetPose};
+use crate::model::contact::{ContactGeometry, NormalModel, Refine, WheelRailContact, WheelsetPose};
 use crate::model::creep::{CreepModel, CreepSolver};
 use crate::model::input_files::InputFiles;
 use crate::model::inputs::{
@@ -1821,7 +1821,7 @@ fn validate_inputs(parameters: &Parameters, inputs: &InputLines, t: f64) -> Resu
 /// Q positive pushing the rail outwards, Q/P (0 off the rail), unloading (P0 - P)/P0.
 /// The contact tables of the parameters' wheel and rail profiles (and the wheel's largest
 /// flange angle), shared by every simulation of the process with the same profile files
-/// (byte for byte), geometry and normal model: they are immutable, and building them is most
+/// (byte for byte), geometry, normal model and refinement: they are immutable, and building them is most
 /// of a simulation's set-up (the range table, the Hertz table; 0.1-0.2 s), which a study of
 /// many short runs or an FMU instantiated again would otherwise pay every time.
 fn contact_tables(
@@ -1834,6 +1834,7 @@ fn contact_tables(
         rail: Vec<u8>,
         geometry: ContactGeometry,
         normal_model: NormalModel,
+        refine: Refine,
         contact: Arc<WheelRailContact>,
         flange_angle: f64,
     }
@@ -1850,6 +1851,12 @@ fn contact_tables(
         NORMAL_SEMI_HERTZIAN => NormalModel::SemiHertzian,
         NORMAL_STRIPS => NormalModel::Strips,
         _ => NormalModel::Hertz,
+    };
+    // The reference step keeps the reference refinement of the contact search (issue 14).
+    let refine = if parameters.newton_mode == NEWTON_REFERENCE {
+        Refine::Bracketed
+    } else {
+        Refine::FromVertex
     };
     let wheel_path = resolve_resource(resources, &parameters.wheel_profile);
     let rail_path = resolve_resource(resources, &parameters.rail_profile);
@@ -1868,6 +1875,7 @@ fn contact_tables(
                 && e.rail == *rail
                 && e.geometry == *geometry
                 && e.normal_model == normal_model
+                && e.refine == refine
         }) {
             return Ok((Arc::clone(&e.contact), e.flange_angle));
         }
@@ -1877,7 +1885,8 @@ fn contact_tables(
     let contact = Arc::new(
         WheelRailContact::new(&wheel, &rail, geometry)
             .map_err(|e| setup("wheel_profile / rail_profile")(&e))?
-            .with_normal_model(normal_model),
+            .with_normal_model(normal_model)
+            .with_refine(refine),
     );
     let flange_angle = wheel.max_flange_angle();
     if let Some((wheel, rail)) = bytes {
@@ -1890,6 +1899,7 @@ fn contact_tables(
             rail,
             geometry: *geometry,
             normal_model,
+            refine,
             contact: Arc::clone(&contact),
             flange_angle,
         });
