@@ -110,6 +110,25 @@ impl Trig {
     }
 }
 
+impl Trig {
+    /// The sines and cosines of q's yaw and roll, the pitch's left at zero: a wheelset's
+    /// yaw-roll frame does not spin, and nothing of it reads its axial rotation's angle
+    /// (`Wheelset::frame_rotation_of`, `angular_velocity_track_of`, `inertial_forces_of`), so
+    /// its sin_cos, one of three per wheelset and residual, is not computed.
+    pub fn of_frame(q: &Vector6) -> Trig {
+        let (sp, cp) = q[YAW].sin_cos();
+        let (sf, cf) = q[ROLL].sin_cos();
+        Trig {
+            sp,
+            cp,
+            sf,
+            cf,
+            st: 0.0,
+            ct: 1.0,
+        }
+    }
+}
+
 impl Default for Trig {
     /// All angles zero.
     fn default() -> Self {
@@ -851,6 +870,29 @@ mod tests {
 
     fn skew_vector(m: &Matrix3<f64>) -> Vector3<f64> {
         Vector3::new(m[(2, 1)], m[(0, 2)], m[(1, 0)])
+    }
+
+    #[test]
+    fn a_wheelset_frame_does_not_read_its_axial_rotation() {
+        // `Trig::of_frame` leaves the pitch's sine and cosine at 0 and 1: every wheelset
+        // quantity the wagon takes from a `Trig` must be the same bit for bit as from the full
+        // one, at any axial rotation.
+        let ws = Wheelset::new(1180.0, 680.0, 73.0, 40.0, 0.46).unwrap();
+        for pitch in [-3.0, -0.2, 0.0, 0.01, 1.7, 250.0] {
+            let mut q = sample_q();
+            q[PITCH] = pitch;
+            let (full, frame) = (Trig::of(&q), Trig::of_frame(&q));
+            assert_eq!(ws.frame_rotation_of(&full), ws.frame_rotation_of(&frame));
+            let (qd, qdd) = (sample_qd(), sample_qdd());
+            assert_eq!(
+                ws.angular_velocity_track_of(&full, &qd),
+                ws.angular_velocity_track_of(&frame, &qd)
+            );
+            assert_eq!(
+                ws.inertial_forces_of(&full, &qd, &qdd),
+                ws.inertial_forces_of(&frame, &qd, &qdd)
+            );
+        }
     }
 
     fn sample_q() -> Vector6 {

@@ -848,7 +848,10 @@ impl Wagon {
             let body = &self.bodies[b];
             // One sin_cos per angle; the rotation, rate matrices and the Euler equations of
             // `scatter` all take these (the same bits as computing them in each).
-            let trig = bodies::Trig::of(&qb);
+            let trig = match &body.inertia {
+                Inertia::Rigid(_) => bodies::Trig::of(&qb),
+                Inertia::Wheelset(_) => bodies::Trig::of_frame(&qb),
+            };
             let track_rate = bodies::track_rate_matrix_of(&trig);
             let (rotation, omega) = match &body.inertia {
                 Inertia::Rigid(_) => (
