@@ -40,6 +40,7 @@ use super::kik_piotrowski::{self, Section, VirtualPenetration, KIK_PIOTROWSKI};
 use super::profile::{ProfileError, RailProfile, Side, WheelProfile};
 
 mod batch;
+mod gap_bound;
 mod strips;
 
 pub use strips::window::StripWindow;

@@ -88,7 +88,9 @@
 //! same).
 
 use super::{interval_clear, GapCache, Run, Runs, DIP_MARGIN, MAX_RUNS, SKIP_GAP};
-use crate::model::contact::batch::NEAR_CELLS;
+use crate::model::contact::gap_bound::NodeSpread;
+#[cfg(test)]
+use crate::model::contact::gap_bound::ROUND_OFF;
 use crate::model::contact::{Frame, Patches, WheelRailContact, WheelsetPose};
 use crate::model::profile::Side;
 
@@ -102,10 +104,6 @@ const MAX_NEAR: usize = 12;
 /// calls kept and instructions per step: 2 um, 8 held: 90.5 %, 4 um, 12 held: 92.0 %,
 /// 172.3 k; 8 um, 16 held: 92.1 %, 174.3 k, the recomputations cost more than they save).
 const NEAR_SLACK: f64 = 4e-6;
-
-/// Round-off allowance per unit of (1 + S), m (see the module docs: about 100x what a gap
-/// and a test's sums can differ by through rounding alone).
-const ROUND_OFF: f64 = 1e-12;
 
 /// One range of strips the walk evaluated, and whether the walk closed the open run after it.
 #[derive(Debug, Clone, Copy, Default)]
@@ -321,9 +319,8 @@ impl StripWindow {
 pub(super) struct WalkRecord {
     /// Whether a walk is held that a later call may keep.
     held: bool,
-    /// The walk's frame and rail height.
-    frame: Frame,
-    rail_z: f64,
+    /// The walk's frame and rail height, and the ranges of the nodes its tests read.
+    spread: NodeSpread,
     /// The walk's span: first sample in reach, last, the range table's window [lo, hi).
     span: [usize; 4],
     segments: [Segment; MAX_SEGMENTS],
@@ -335,12 +332,6 @@ pub(super) struct WalkRecord {
     /// The tests near their edge, one by one, with their S.
     near: [(Test, f64); MAX_NEAR],
     near_count: usize,
-    /// The tests' nodes: axle coordinate range, radius range, largest |dr/ds|.
-    eta_lo: f64,
-    eta_hi: f64,
-    r_min: f64,
-    r_max: f64,
-    dr_max: f64,
     /// Calls that kept the walk (of them, with tests recomputed), and full walks (cost
     /// counters).
     kept: u64,
@@ -353,17 +344,7 @@ impl WalkRecord {
     fn new() -> WalkRecord {
         WalkRecord {
             held: false,
-            frame: Frame {
-                sign: 1.0,
-                yw: 0.0,
-                z: 0.0,
-                sf: 0.0,
-                cf: 1.0,
-                sps: 0.0,
-                cps: 1.0,
-                tps: 0.0,
-            },
-            rail_z: 0.0,
+            spread: NodeSpread::NONE,
             span: [0; 4],
             segments: [Segment::default(); MAX_SEGMENTS],
             count: 0,
@@ -371,11 +352,6 @@ impl WalkRecord {
             far: [Far::NONE; SLOPE_CLASSES.len()],
             near: [(Test::default(), 0.0); MAX_NEAR],
             near_count: 0,
-            eta_lo: 0.0,
-            eta_hi: 0.0,
-            r_min: 0.0,
-            r_max: 0.0,
-            dr_max: 0.0,
             kept: 0,
             rechecked: 0,
             walked: 0,
@@ -522,89 +498,9 @@ impl WalkRecord {
             ext_lo.min(lo).saturating_sub(1).max(reach_lo),
             (window_lo.max(walk_end) + 1).min(last),
         );
-        let l = &c.lanes;
-        let (eta_lo, eta_hi) = if n_lo <= n_hi {
-            (l.eta[n_lo], l.eta[n_hi])
-        } else {
-            (0.0, 0.0)
-        };
-        let (mut r_min, mut r_max, mut dr_max) = (f64::INFINITY, 0.0f64, 0.0f64);
-        for i in n_lo..=n_hi {
-            r_min = r_min.min(l.radius[i]);
-            r_max = r_max.max(l.radius[i]);
-            dr_max = dr_max.max(l.radius_slope[i].abs());
-        }
-        if n_lo > n_hi {
-            r_min = 0.0;
-        }
-        // (The round-off allowance assumes the walk's floats below a few metres too.)
-        let moderate = f.yw.abs() < 1.0 && f.z.abs() < 2.0 && rail_z.abs() < 1.0;
-        let finite = [eta_lo, eta_hi, r_min, r_max, dr_max]
-            .iter()
-            .all(|x| x.is_finite());
-        self.held = consistent && moderate && !self.overflow && finite;
-        self.frame = f;
-        self.rail_z = rail_z;
+        self.spread = NodeSpread::of(c, f, rail_z, n_lo, n_hi);
+        self.held = consistent && self.spread.usable() && !self.overflow;
         self.span = [reach_lo, last, window_lo, hi];
-        (self.eta_lo, self.eta_hi) = (eta_lo, eta_hi);
-        (self.r_min, self.r_max, self.dr_max) = (r_min, r_max, dr_max);
-    }
-
-    /// The node gaps' change at frame `f` over `rail_z` against the held walk's: its common
-    /// part C, the rest's bound E less the rail's term, and the bound B on the envelope
-    /// points' lateral motion, so that E = (that + S B) (1 + 1e-9) + `ROUND_OFF` (1 + S)
-    /// for a test with slope bound S (module docs); `None` where B reaches beyond
-    /// `NEAR_CELLS` rail intervals.
-    #[inline]
-    fn gap_change(&self, c: &WheelRailContact, f: &Frame, rail_z: f64) -> Option<[f64; 3]> {
-        let o = &self.frame;
-        let (dyw, dsf, dcf) = (f.yw - o.yw, f.sf - o.sf, f.cf - o.cf);
-        let (dsps, dcps, dtps) = (f.sps - o.sps, f.cps - o.cps, f.tps - o.tps);
-        let dz = (f.z - o.z) - (rail_z - self.rail_z);
-        // The yawed slice's q = (q_u, q_z) at every node, and its change.
-        let s_max = (self.dr_max * o.tps.abs().max(f.tps.abs())).min(0.95);
-        let ct_min = (1.0 - s_max * s_max).sqrt();
-        let dst = self.dr_max * dtps.abs();
-        let eta_abs = self.eta_lo.abs().max(self.eta_hi.abs());
-        let dq_u = eta_abs * dcps.abs() + self.r_max * (dst * f.sps.abs() + s_max * dsps.abs());
-        let dq_z = self.r_max * dst * s_max / ct_min;
-        // The nodes' middle and their spread about it at the new pose.
-        let (u_ref, z_ref) = (
-            0.5 * (self.eta_lo + self.eta_hi),
-            -0.5 * (self.r_min + self.r_max),
-        );
-        let w_u = (self.eta_lo * f.cps - u_ref)
-            .abs()
-            .max((self.eta_hi * f.cps - u_ref).abs())
-            + self.r_max * s_max * f.sps.abs();
-        let w_z = (self.r_max + z_ref)
-            .abs()
-            .max((self.r_min * ct_min + z_ref).abs());
-        let lateral = (dyw + u_ref * dcf - z_ref * dsf).abs()
-            + w_u * dcf.abs()
-            + w_z * dsf.abs()
-            + o.cf.abs() * dq_u
-            + o.sf.abs() * dq_z;
-        // The rail's slope bound holds within NEAR_CELLS intervals (0.1 % for the rounding
-        // of the table coordinate).
-        let reach = 0.999 * NEAR_CELLS as f64 * c.rail.du;
-        if lateral.is_nan() || lateral >= reach {
-            return None;
-        }
-        let (c_z, c_sf, c_cf) = (dz, u_ref * dsf, z_ref * dcf);
-        let common = c_z + c_sf + c_cf;
-        let rest = w_u * dsf.abs()
-            + w_z * dcf.abs()
-            + o.sf.abs() * dq_u
-            + o.cf.abs() * dq_z
-            + 1e-9 * (c_z.abs() + c_sf.abs() + c_cf.abs());
-        Some([common, rest, lateral])
-    }
-
-    /// E for a test with slope bound `slope` (see [`Self::gap_change`]).
-    #[inline(always)]
-    fn rest_bound([_, rest, lateral]: [f64; 3], slope: f64) -> f64 {
-        (rest + slope * lateral) * (1.0 + 1e-9) + ROUND_OFF * (1.0 + slope)
     }
 
     /// The gaps' change if the span is the held walk's and the bound keeps every summarised
@@ -619,7 +515,7 @@ impl WalkRecord {
         let (f, reach_lo, last, lo, hi) = span;
         let same = self.held
             && self.span == [*reach_lo, *last, *lo, *hi]
-            && f.sign == self.frame.sign
+            && f.sign == self.spread.frame.sign
             // (The round-off allowance assumes the pose's floats below a few metres.)
             && f.yw.abs() < 1.0
             && f.z.abs() < 2.0
@@ -627,12 +523,12 @@ impl WalkRecord {
         if !same {
             return None;
         }
-        let change = self.gap_change(c, f, rail_z)?;
+        let change = self.spread.gap_change(c, f, rail_z)?;
         let common = change[0];
         self.far
             .iter()
             .all(|far| {
-                let e = Self::rest_bound(change, far.slope);
+                let e = NodeSpread::rest_bound(change, far.slope);
                 far.held_by + common > 3.0 * e
                     && -far.failed_by + common < -3.0 * e
                     && far.ordered_by > 2.0 * e
@@ -651,7 +547,7 @@ impl WalkRecord {
         self.provable(c, span, rail_z).is_some_and(|change| {
             self.near[..self.near_count]
                 .iter()
-                .all(|(t, slope)| t.kept(change[0], Self::rest_bound(change, *slope)))
+                .all(|(t, slope)| t.kept(change[0], NodeSpread::rest_bound(change, *slope)))
         })
     }
 
@@ -671,7 +567,7 @@ impl WalkRecord {
         let (f, reach_lo, last, _, _) = span;
         let mut recomputed = false;
         for (t, slope) in &self.near[..self.near_count] {
-            if t.kept(change[0], Self::rest_bound(change, *slope)) {
+            if t.kept(change[0], NodeSpread::rest_bound(change, *slope)) {
                 continue;
             }
             let k = t.k as usize;
