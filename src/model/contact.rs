@@ -1635,58 +1635,24 @@ impl WheelRailContact {
             self.strip_patches(side, pose, rail_z, narrow, out);
             return;
         }
-        // Local minima of the sampled gap, refined (on the flange the gap curves so fast
-        // that all samples can be positive while the refined minimum is not). Every distinct
-        // minimum is a candidate, with the highest sample between it and the previous one
-        // (the hump): two minima joined by a hump below zero stay two patches, their depths
-        // reduced continuously by `shared_overlap` (merging them into the deeper one dropped
-        // a 31-um tread patch in one step: the 1-ms normal-force spikes of the main job).
-        let mut cands = [Candidate::default(); MAX_CANDIDATES];
-        let mut n_cands = 0usize;
-        let mut hump = f64::INFINITY; // highest sample since the last candidate
-        let mut hump_index = 0usize;
-        let (mut g2, mut g1) = (f64::INFINITY, f64::INFINITY);
-        let f = self.scan(side, pose, rail_z, stride, narrow, |i, g| {
-            if i >= stride && g1 < g2 && g1 <= g && g1.is_finite() {
-                let (gb, ga) = (
-                    if g2.is_finite() { g2 } else { g1 },
-                    if g.is_finite() { g } else { g1 },
-                );
-                let d = gb - 2.0 * g1 + ga;
-                let gmin = if d > 1e-15 {
-                    let t = (0.5 * (gb - ga) / d).clamp(-0.5, 0.5);
-                    g1 - 0.25 * (gb - ga) * t
-                } else {
-                    g1
-                };
-                // Refine only where the parabola says contact is possible; its error is a
-                // fraction of the second difference d (large on the flange, tiny on the tread).
-                if gmin < PARABOLA_MARGIN.min(d.max(0.0) + 2e-6) && n_cands < MAX_CANDIDATES {
-                    cands[n_cands] = Candidate {
-                        index: i - stride,
-                        known: [g2, g1, g],
-                        hump_before: hump,
-                        hump_index,
-                        gap: 0.0,
-                        s: 0.0,
-                    };
-                    n_cands += 1;
-                    hump = f64::NEG_INFINITY;
-                }
-            }
-            // NaN (no rail) and INFINITY (not contactable) samples separate patches.
-            if g.is_nan() {
-                hump = f64::INFINITY;
-                hump_index = i;
-            } else if g > hump {
-                hump = g;
-                hump_index = i;
-            }
-            g2 = g1;
-            g1 = g;
-        });
+        let mut finder = MinimaFinder::new(stride);
+        let f = self.scan(side, pose, rail_z, stride, narrow, |i, g| finder.visit(i, g));
+        self.patches_from_candidates(&f, &mut finder.cands, finder.n_cands, stride, rail_z, out);
+    }
+
+    /// The patches of the sampled minima `cands[..n_cands]` (`MinimaFinder`'s) in frame `f`:
+    /// each refined, depths shared across humps below zero, the deepest `MAX_PATCHES` described.
+    fn patches_from_candidates(
+        &self,
+        f: &Frame,
+        cands: &mut [Candidate; MAX_CANDIDATES],
+        n_cands: usize,
+        stride: usize,
+        rail_z: f64,
+        out: &mut Patches,
+    ) {
         for c in cands[..n_cands].iter_mut() {
-            let (s, gap) = self.refine(&f, c.index, stride, c.known, rail_z, self.refine);
+            let (s, gap) = self.refine(f, c.index, stride, c.known, rail_z, self.refine);
             c.s = s;
             c.gap = if gap.is_nan() { f64::INFINITY } else { gap };
         }
@@ -1720,7 +1686,7 @@ impl WheelRailContact {
             let depth_gap = cands[k].gap + reduction[k];
             let patch = match self.normal_model {
                 NormalModel::Hertz | NormalModel::Strips => {
-                    self.describe(&f, cands[k].s, depth_gap)
+                    self.describe(f, cands[k].s, depth_gap)
                 }
                 NormalModel::SemiHertzian => {
                     // Its territory: up to the humps that part it from the neighbouring
@@ -1738,7 +1704,7 @@ impl WheelRailContact {
                     } else {
                         s + NON_HERTZIAN_REACH
                     };
-                    self.describe_non_hertzian(&f, s, cands[k].gap, depth_gap, lower, upper, rail_z)
+                    self.describe_non_hertzian(f, s, cands[k].gap, depth_gap, lower, upper, rail_z)
                 }
             };
             if patch.penetration > 0.0 && patch.penetration.is_finite() {
@@ -1980,6 +1946,104 @@ impl RangeTable {
 
 /// At most this many sampled minima are refined per wheel.
 const MAX_CANDIDATES: usize = 8;
+
+/// Most sampled local minima a [`MinimaFinder`] lists (all are counted).
+const MAX_MINIMA: usize = 4;
+
+/// Whether a sampled local minimum at g1 (neighbours g2 before it, g after it; non-finite
+/// ones replaced by g1) is refined: where the parabola through the samples says contact is
+/// possible; its error is a fraction of the second difference d (large on the flange, tiny
+/// on the tread).
+#[inline(always)]
+fn parabola_may_touch(g2: f64, g1: f64, g: f64) -> bool {
+    let (gb, ga) = (
+        if g2.is_finite() { g2 } else { g1 },
+        if g.is_finite() { g } else { g1 },
+    );
+    let d = gb - 2.0 * g1 + ga;
+    let gmin = if d > 1e-15 {
+        let t = (0.5 * (gb - ga) / d).clamp(-0.5, 0.5);
+        g1 - 0.25 * (gb - ga) * t
+    } else {
+        g1
+    };
+    gmin < PARABOLA_MARGIN.min(d.max(0.0) + 2e-6)
+}
+
+/// The scan's detection of the sampled gap's local minima, one sample at a time in order of
+/// s. Every distinct minimum whose parabola may touch is a candidate, with the highest sample
+/// between it and the previous one (the hump): two minima joined by a hump below zero stay
+/// two patches, their depths reduced continuously by `shared_overlap` (merging them into the
+/// deeper one dropped a 31-um tread patch in one step: the 1-ms normal-force spikes of the
+/// main job). On the flange the gap curves so fast that all samples can be positive while
+/// the refined minimum is not, hence the parabola's test rather than the samples' sign.
+struct MinimaFinder {
+    stride: usize,
+    cands: [Candidate; MAX_CANDIDATES],
+    n_cands: usize,
+    /// Highest sample since the last candidate, and its index.
+    hump: f64,
+    hump_index: usize,
+    /// The two samples before the one visited.
+    g2: f64,
+    g1: f64,
+    /// The sampled local minima (index, whether a candidate), the first `MAX_MINIMA`, and
+    /// how many there were (the kept minima of minima_window.rs).
+    minima: [(usize, bool); MAX_MINIMA],
+    minima_count: usize,
+}
+
+impl MinimaFinder {
+    fn new(stride: usize) -> MinimaFinder {
+        MinimaFinder {
+            stride,
+            cands: [Candidate::default(); MAX_CANDIDATES],
+            n_cands: 0,
+            hump: f64::INFINITY,
+            hump_index: 0,
+            g2: f64::INFINITY,
+            g1: f64::INFINITY,
+            minima: [(0, false); MAX_MINIMA],
+            minima_count: 0,
+        }
+    }
+
+    /// Sample `i` with gap `g` (NaN: no rail, +inf: cannot touch).
+    #[inline(always)]
+    fn visit(&mut self, i: usize, g: f64) {
+        let (g2, g1) = (self.g2, self.g1);
+        if i >= self.stride && g1 < g2 && g1 <= g && g1.is_finite() {
+            let candidate = parabola_may_touch(g2, g1, g) && self.n_cands < MAX_CANDIDATES;
+            if self.minima_count < MAX_MINIMA {
+                self.minima[self.minima_count] = (i - self.stride, candidate);
+            }
+            self.minima_count += 1;
+            if candidate {
+                self.cands[self.n_cands] = Candidate {
+                    index: i - self.stride,
+                    known: [g2, g1, g],
+                    hump_before: self.hump,
+                    hump_index: self.hump_index,
+                    gap: 0.0,
+                    s: 0.0,
+                };
+                self.n_cands += 1;
+                self.hump = f64::NEG_INFINITY;
+            }
+        }
+        // NaN (no rail) and INFINITY (not contactable) samples separate patches.
+        if g.is_nan() {
+            self.hump = f64::INFINITY;
+            self.hump_index = i;
+        } else if g > self.hump {
+            self.hump = g;
+            self.hump_index = i;
+        }
+        self.g2 = g1;
+        self.g1 = g;
+    }
+}
+
 
 /// Farthest a non-Hertzian patch may reach from its deepest point along s, m (a fully
 /// conformal worn profile; S1002 on UIC60 stays within 15 mm).
