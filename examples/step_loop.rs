@@ -57,6 +57,14 @@ fn main() {
         cpu / steps as f64 * 1e6,
         sim.time() / cpu
     );
+    let (kept, scanned) = sim.wagon().minima_window_counts();
+    if kept + scanned > 0 {
+        println!(
+            "held minima kept in {kept} of {} Hertz contact calls ({:.1} %)",
+            kept + scanned,
+            100.0 * kept as f64 / (kept + scanned) as f64
+        );
+    }
     let (kept, rechecked, walked) = sim.wagon().strip_window_counts();
     if kept + walked > 0 {
         println!(

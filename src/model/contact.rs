@@ -41,6 +41,7 @@ use super::profile::{ProfileError, RailProfile, Side, WheelProfile};
 
 mod batch;
 mod gap_bound;
+mod minima_window;
 mod strips;
 
 pub use strips::window::StripWindow;
@@ -1593,9 +1594,10 @@ impl WheelRailContact {
 
     /// [`WheelRailContact::patches`] with the wheel's [`StripWindow`]: the same patches bit for
     /// bit; with the strip contact, the node gaps and the window walk are skipped where the
-    /// window proves they would find what they found at its last walk (strips/window.rs).
-    /// `window` is that wheel's alone (one per wheel and side); the other normal models
-    /// leave it alone.
+    /// window proves they would find what they found at its last walk (strips/window.rs),
+    /// with Hertz the scan where it proves the scan would find the same sampled minima
+    /// (minima_window.rs). `window` is that wheel's alone (one per wheel and side); the
+    /// semi-Hertzian model leaves it alone.
     pub fn patches_keeping(
         &self,
         side: Side,
@@ -1604,6 +1606,10 @@ impl WheelRailContact {
         window: &mut StripWindow,
         out: &mut Patches,
     ) {
+        if self.normal_model == NormalModel::Hertz {
+            self.hertz_patches_keeping(side, pose, rail_z, &mut window.minima, out);
+            return;
+        }
         if self.normal_model != NormalModel::Strips {
             self.patches(side, pose, rail_z, out);
             return;
@@ -1636,7 +1642,9 @@ impl WheelRailContact {
             return;
         }
         let mut finder = MinimaFinder::new(stride);
-        let f = self.scan(side, pose, rail_z, stride, narrow, |i, g| finder.visit(i, g));
+        let f = self.scan(side, pose, rail_z, stride, narrow, |i, g| {
+            finder.visit(i, g)
+        });
         self.patches_from_candidates(&f, &mut finder.cands, finder.n_cands, stride, rail_z, out);
     }
 
@@ -1685,9 +1693,7 @@ impl WheelRailContact {
             }
             let depth_gap = cands[k].gap + reduction[k];
             let patch = match self.normal_model {
-                NormalModel::Hertz | NormalModel::Strips => {
-                    self.describe(f, cands[k].s, depth_gap)
-                }
+                NormalModel::Hertz | NormalModel::Strips => self.describe(f, cands[k].s, depth_gap),
                 NormalModel::SemiHertzian => {
                     // Its territory: up to the humps that part it from the neighbouring
                     // minima, in contact or not (a patch never reaches across a hump into
@@ -2044,7 +2050,6 @@ impl MinimaFinder {
     }
 }
 
-
 /// Farthest a non-Hertzian patch may reach from its deepest point along s, m (a fully
 /// conformal worn profile; S1002 on UIC60 stays within 15 mm).
 const NON_HERTZIAN_REACH: f64 = 0.03;
@@ -2201,6 +2206,44 @@ impl Frame {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A small deterministic generator (xorshift64*), uniform in [-1, 1).
+    pub(super) struct Noise(pub(super) u64);
+    impl Noise {
+        pub(super) fn next(&mut self) -> f64 {
+            self.0 ^= self.0 >> 12;
+            self.0 ^= self.0 << 25;
+            self.0 ^= self.0 >> 27;
+            let x = self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11;
+            x as f64 / (1u64 << 52) as f64 - 1.0
+        }
+    }
+
+    /// Loaded wheels from the tread to the flange: rest poses sunk by 20-90 um, with yaw and
+    /// roll, on both sides.
+    pub(super) fn loaded_poses(c: &WheelRailContact) -> Vec<(Side, WheelsetPose, f64)> {
+        let mut poses = Vec::new();
+        for (k, y) in [-7.5e-3, -5.9e-3, -3e-3, -0.4e-3, 1.7e-3, 4.2e-3, 6.5e-3]
+            .into_iter()
+            .enumerate()
+        {
+            for (m, yaw) in [0.0, 2.5e-3, -6e-3].into_iter().enumerate() {
+                let Some((rest, _, _)) = c.rigid_contact(y, yaw, 0.0, 0.0) else {
+                    continue;
+                };
+                let depth = [20e-6, 45e-6, 90e-6][(k + m) % 3];
+                let pose = WheelsetPose {
+                    z: rest.z - depth,
+                    roll: rest.roll + [0.0, 1.5e-3, -2e-3][(k + 2 * m) % 3],
+                    ..rest
+                };
+                for side in [Side::Left, Side::Right] {
+                    poses.push((side, pose, [0.0, 3e-5, -2e-5][(k + m) % 3]));
+                }
+            }
+        }
+        poses
+    }
 
     /// S1002 on UIC60 in the default geometry (shared with the submodules' tests).
     pub(super) fn standard() -> WheelRailContact {

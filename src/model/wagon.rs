@@ -802,6 +802,19 @@ impl Wagon {
         }
     }
 
+    /// Deepest-point (Hertz) contact calls that kept their wheel's held minima, and full
+    /// scans, summed over the wheels (cost counters: contact/minima_window.rs).
+    pub fn minima_window_counts(&self) -> (u64, u64) {
+        self.strip_windows
+            .borrow()
+            .iter()
+            .flatten()
+            .fold((0, 0), |(k, n), w| {
+                let (dk, dn) = w.minima_counts();
+                (k + dk, n + dn)
+            })
+    }
+
     /// Strip contact calls that kept their wheel's window (of them, with near tests
     /// recomputed), and full walks, summed over the wheels (cost counters:
     /// contact/strips/window.rs).

@@ -91,6 +91,7 @@ use super::{interval_clear, GapCache, Run, Runs, DIP_MARGIN, MAX_RUNS, SKIP_GAP}
 use crate::model::contact::gap_bound::NodeSpread;
 #[cfg(test)]
 use crate::model::contact::gap_bound::ROUND_OFF;
+use crate::model::contact::minima_window::MinimaRecord;
 use crate::model::contact::{Frame, Patches, WheelRailContact, WheelsetPose};
 use crate::model::profile::Side;
 
@@ -285,6 +286,8 @@ impl Far {
 pub struct StripWindow {
     walk: WalkRecord,
     cache: GapCache,
+    /// The deepest-point search's held minima (`NormalModel::Hertz`, minima_window.rs).
+    pub(in crate::model::contact) minima: MinimaRecord,
 }
 
 impl Default for StripWindow {
@@ -299,12 +302,21 @@ impl StripWindow {
         StripWindow {
             walk: WalkRecord::new(),
             cache: GapCache::empty(),
+            minima: MinimaRecord::new(),
         }
     }
 
-    /// Drops the held walk (the next call walks in full); the counters stay.
+    /// Drops the held walk and minima (the next call walks or scans in full); the counters
+    /// stay.
     pub fn forget(&mut self) {
         self.walk.held = false;
+        self.minima.forget();
+    }
+
+    /// (calls that kept the held minima, full scans) of the deepest-point search since this
+    /// window was made.
+    pub fn minima_counts(&self) -> (u64, u64) {
+        self.minima.counts()
     }
 
     /// (calls that kept the held walk, of them with a test recomputed, full walks) since
@@ -607,7 +619,7 @@ impl WheelRailContact {
             window.forget();
             return;
         };
-        let StripWindow { walk, cache } = window;
+        let StripWindow { walk, cache, .. } = window;
         if walk.holds(self, &span, rail_z) {
             walk.kept += 1;
             let f = &span.0;
@@ -632,50 +644,12 @@ impl WheelRailContact {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::contact::tests::standard;
+    use crate::model::contact::tests::{loaded_poses, standard, Noise};
     use crate::model::contact::NormalModel;
 
     /// Debug prints each f64 so that it reads back to its bits (and tells -0 from 0).
     fn bits(p: &Patches) -> String {
         format!("{:?}", p.as_slice())
-    }
-
-    /// A small deterministic generator (xorshift64*), uniform in [-1, 1).
-    struct Noise(u64);
-    impl Noise {
-        fn next(&mut self) -> f64 {
-            self.0 ^= self.0 >> 12;
-            self.0 ^= self.0 << 25;
-            self.0 ^= self.0 >> 27;
-            let x = self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11;
-            x as f64 / (1u64 << 52) as f64 - 1.0
-        }
-    }
-
-    /// Loaded wheels from the tread to the flange: rest poses sunk by 20-90 um, with yaw and
-    /// roll, on both sides.
-    fn loaded_poses(c: &WheelRailContact) -> Vec<(Side, WheelsetPose, f64)> {
-        let mut poses = Vec::new();
-        for (k, y) in [-7.5e-3, -5.9e-3, -3e-3, -0.4e-3, 1.7e-3, 4.2e-3, 6.5e-3]
-            .into_iter()
-            .enumerate()
-        {
-            for (m, yaw) in [0.0, 2.5e-3, -6e-3].into_iter().enumerate() {
-                let Some((rest, _, _)) = c.rigid_contact(y, yaw, 0.0, 0.0) else {
-                    continue;
-                };
-                let depth = [20e-6, 45e-6, 90e-6][(k + m) % 3];
-                let pose = WheelsetPose {
-                    z: rest.z - depth,
-                    roll: rest.roll + [0.0, 1.5e-3, -2e-3][(k + 2 * m) % 3],
-                    ..rest
-                };
-                for side in [Side::Left, Side::Right] {
-                    poses.push((side, pose, [0.0, 3e-5, -2e-5][(k + m) % 3]));
-                }
-            }
-        }
-        poses
     }
 
     /// The held record's strip ranges.
