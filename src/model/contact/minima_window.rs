@@ -17,10 +17,12 @@
 //!   gap has moved by a common C and at most E more, so a difference D keeps its sign if
 //!   |D| > 2 E; the held record has the smallest such |D| and the largest rail slope bound
 //!   S near the window's nodes, for E;
-//! - at each held minimum j the gaps g_(j-1), g_j, g_(j+1), recomputed at the new pose (the
-//!   same bits as the scan's, `node_gaps`), are again a local minimum and give the held
-//!   candidate answer. (A minimum also settles the two orders next to it, which are the ones
-//!   too close to call by the bound: the gap is flat there.)
+//! - around each held minimum j the gaps g_(j-3) .. g_(j+3) (within the window), recomputed
+//!   at the new pose (the same bits as the scan's, `node_gaps`, one block), give the held
+//!   orders between neighbours there, j is again a local minimum and the parabola test gives
+//!   the held candidate answer. (The gap is flat near a minimum: its orders are the ones too
+//!   close to call by the bound; with the zone of +-3 samples the bound's smallest |D| is
+//!   g'' ds^2 3.5 instead of 1.5.)
 //!
 //! Then the scan would list the same minima and candidates, with these gaps. Kept only with
 //! at most one candidate (its hump is not read) and on `NormalModel::Hertz`. Like the strip
@@ -34,6 +36,10 @@ use super::{
     WheelsetPose, MAX_CANDIDATES, MAX_MINIMA,
 };
 use crate::model::profile::Side;
+
+/// Samples either side of a held minimum whose gaps are recomputed at a kept call (the
+/// zone and the minimum fit one `node_gaps` block of 8).
+const ZONE: usize = 3;
 
 /// Longest window held, samples (the range table's window is 16-28 in running, up to ~110
 /// where it spans the tread and the flange; the rail head's whole reach ~180 at small yaw).
@@ -49,11 +55,12 @@ pub struct MinimaRecord {
     span: (usize, usize),
     /// The largest rail slope bound near the window's nodes (`Lanes::slope_near`).
     slope: f64,
-    /// The smallest |g_(k+1) - g_k| over the neighbouring finite samples not next to a held
-    /// minimum, m.
+    /// The smallest |g_(k+1) - g_k| over the neighbouring finite samples outside the held
+    /// minima's zones, m.
     ordered_by: f64,
-    /// The sampled local minima (index, whether a candidate).
-    minima: [(usize, bool); MAX_MINIMA],
+    /// The sampled local minima (index, whether a candidate, and bit k - j + `ZONE` set where
+    /// g_(k+1) < g_k in its zone).
+    minima: [(usize, bool, u8); MAX_MINIMA],
     count: usize,
     /// Calls that kept the scan, and full scans (cost counters).
     kept: u64,
@@ -75,7 +82,7 @@ impl MinimaRecord {
             span: (0, 0),
             slope: f64::INFINITY,
             ordered_by: 0.0,
-            minima: [(0, false); MAX_MINIMA],
+            minima: [(0, false, 0); MAX_MINIMA],
             count: 0,
             kept: 0,
             scanned: 0,
@@ -118,16 +125,20 @@ impl MinimaRecord {
         if !ordered {
             return None;
         }
-        let (i0, _) = span;
         let mut n = 0;
-        for &(j, candidate) in &self.minima[..self.count] {
-            // g_(j-1), g_j, g_(j+1) as the scan reads them (+inf before the window).
-            let mut g = [f64::INFINITY; 3];
-            if j > i0 {
-                c.node_gaps(f, rail_z, j - 1, &mut g);
-            } else {
-                c.node_gaps(f, rail_z, j, &mut g[1..]);
+        for &(j, candidate, held_orders) in &self.minima[..self.count] {
+            // The zone's gaps as the scan reads them; g_(j-1) is +inf before the window.
+            let (lo, hi) = zone(j, span);
+            let mut z = [f64::INFINITY; 2 * ZONE + 1];
+            c.node_gaps(f, rail_z, lo, &mut z[..=hi - lo]);
+            if orders(&z[..=hi - lo], lo, j) != held_orders {
+                return None;
             }
+            let g = [
+                if j > lo { z[j - 1 - lo] } else { f64::INFINITY },
+                z[j - lo],
+                z[j + 1 - lo],
+            ];
             let [g2, g1, g0] = g;
             let minimum = g1 < g2 && g1 <= g0 && g1.is_finite();
             if !minimum || parabola_may_touch(g2, g1, g0) != candidate {
@@ -168,17 +179,21 @@ impl MinimaRecord {
             return;
         }
         self.count = finder.minima_count;
-        self.minima[..self.count].copy_from_slice(&finder.minima[..self.count]);
-        let next_to_minimum = |k: usize| {
-            // The pair (k, k + 1) has a held minimum at one of its ends.
-            self.minima[..self.count]
-                .iter()
-                .any(|&(j, _)| j == k || j == k + 1)
+        for (held, &(j, candidate)) in self.minima.iter_mut().zip(&finder.minima[..self.count]) {
+            let (lo, hi) = zone(j, span);
+            *held = (j, candidate, orders(&gaps[lo - i0..=hi - i0], lo, j));
+        }
+        let in_a_zone = |k: usize| {
+            // The pair (k, k + 1) lies in a held minimum's zone.
+            self.minima[..self.count].iter().any(|&(j, _, _)| {
+                let (lo, hi) = zone(j, span);
+                lo <= k && k < hi
+            })
         };
         let mut ordered_by = f64::INFINITY;
         for k in i0..i1.saturating_sub(1) {
             let (a, b) = (gaps[k - i0], gaps[k + 1 - i0]);
-            if a.is_finite() && b.is_finite() && !next_to_minimum(k) {
+            if a.is_finite() && b.is_finite() && !in_a_zone(k) {
                 ordered_by = ordered_by.min((b - a).abs());
             }
         }
@@ -188,6 +203,25 @@ impl MinimaRecord {
         self.span = span;
         self.held = i1 > i0 && self.spread.usable() && self.slope.is_finite();
     }
+}
+
+/// The zone of a minimum at j: the samples [j - `ZONE`, j + `ZONE`] within the window
+/// [i0, i1) (j + 1 < i1: the scan saw the sample after it).
+fn zone(j: usize, (i0, i1): (usize, usize)) -> (usize, usize) {
+    (j.saturating_sub(ZONE).max(i0), (j + ZONE).min(i1 - 1))
+}
+
+/// The orders between neighbours of the zone's gaps `z` (from sample `lo`) about the minimum
+/// at j: bit k - j + `ZONE` set where g_(k+1) < g_k (pairs with a non-finite gap: their
+/// order is the index's, not set).
+fn orders(z: &[f64], lo: usize, j: usize) -> u8 {
+    let mut bits = 0u8;
+    for (m, pair) in z.windows(2).enumerate() {
+        if pair[0].is_finite() && pair[1].is_finite() && pair[1] < pair[0] {
+            bits |= 1 << (lo + m + ZONE - j);
+        }
+    }
+    bits
 }
 
 impl WheelRailContact {
@@ -304,7 +338,11 @@ mod tests {
                 if w.minima_counts().0 > before {
                     // Kept: the held record's minima are the full scan's.
                     let (minima, cands) = scanned(&c, side, &pose, rail_z);
-                    assert_eq!(minima, held.minima[..held.count].to_vec(), "{pose:?}");
+                    let held_minima: Vec<_> = held.minima[..held.count]
+                        .iter()
+                        .map(|&(j, c, _)| (j, c))
+                        .collect();
+                    assert_eq!(minima, held_minima, "{pose:?}");
                     let mut mine = [Candidate::default(); MAX_CANDIDATES];
                     let f = Frame::new(side, &pose);
                     let (i0, i1) = c.window(&f, c.reach(&f).0, c.reach(&f).1);
