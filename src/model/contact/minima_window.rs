@@ -17,12 +17,11 @@
 //!   gap has moved by a common C and at most E more, so a difference D keeps its sign if
 //!   |D| > 2 E; the held record has the smallest such |D| and the largest rail slope bound
 //!   S near the window's nodes, for E;
-//! - around each held minimum j the gaps g_(j-3) .. g_(j+3) (within the window), recomputed
-//!   at the new pose (the same bits as the scan's, `node_gaps`, one block), give the held
-//!   orders between neighbours there, j is again a local minimum and the parabola test gives
-//!   the held candidate answer. (The gap is flat near a minimum: its orders are the ones too
-//!   close to call by the bound; with the zone of +-3 samples the bound's smallest |D| is
-//!   g'' ds^2 3.5 instead of 1.5.)
+//! - around each held minimum j the gaps of its zone, g_(j-1) .. g_(j+1) (`ZONE` samples
+//!   either side, within the window), recomputed at the new pose (the same bits as the
+//!   scan's, `node_gaps`), give the held orders between neighbours there, j is again a local
+//!   minimum and the parabola test gives the held candidate answer. (The gap is flat near a
+//!   minimum: its orders are the ones too close to call by the bound.)
 //!
 //! Then the scan would list the same minima and candidates, with these gaps. Kept only with
 //! at most one candidate (its hump is not read) and on `NormalModel::Hertz`. Like the strip
@@ -37,13 +36,17 @@ use super::{
 };
 use crate::model::profile::Side;
 
-/// Samples either side of a held minimum whose gaps are recomputed at a kept call (the
-/// zone and the minimum fit one `node_gaps` block of 8).
-const ZONE: usize = 3;
+/// Samples either side of a held minimum whose gaps are recomputed at a kept call (callgrind
+/// over 2 s of the bench, instructions per step: 1, 83.7 % of the calls kept: 118.7 k; 3,
+/// 84.7 %: 120.1 k, the wider recomputation costs more than the calls it keeps).
+const ZONE: usize = 1;
 
-/// Longest window held, samples (the range table's window is 16-28 in running, up to ~110
-/// where it spans the tread and the flange; the rail head's whole reach ~180 at small yaw).
-const MAX_WINDOW: usize = 192;
+/// Longest window held, samples: the range table's window is 16-28 on the tread, up to ~110
+/// where it spans the tread and the flange, and there the held minima rarely last (two-point
+/// contact, fast lateral motion) while a recorded scan costs about twice a plain one
+/// (callgrind, 2 s of the bench, instructions per step: 32, 118.7 k; 64, 120.3 k; 192,
+/// 129.6 k; before the minima were kept, at e96b0c8, 125.6 k).
+const MAX_WINDOW: usize = 32;
 
 /// A scan held for the next calls of one wheel.
 #[derive(Debug, Clone, Copy)]
