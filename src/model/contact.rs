@@ -1448,15 +1448,18 @@ impl WheelRailContact {
         let eta = self.tape_offset + s;
         let (u, z, x) = f.envelope(eta, r, dr);
         // Normal of the envelope before roll: (-sin g0, cos g0) with
-        // tan g0 = (sin(theta) sin(psi') - r' cos(psi')) / cos(theta); roll adds phi'.
-        let gamma = self.envelope_rate(f, s).contact_angle(f);
-        let penetration = -gap * gamma.cos();
+        // tan g0 = (sin(theta) sin(psi') - r' cos(psi')) / cos(theta); roll adds phi'. The
+        // sine and cosine of gamma = g0 + phi' from tan g0 and the frame's unit pair
+        // (sin phi', cos phi') without trigonometry (issue 14), the angle from them.
+        let (sin_gamma, cos_gamma) = self.envelope_rate(f, s).contact_normal(f);
+        let gamma = sin_gamma.atan2(cos_gamma);
+        let penetration = -gap * cos_gamma;
         // Relative curvatures: rolling, the wheel's normal curvature cos(angle)/r;
         // lateral, wheel profile minus rail profile curvature (signs: convex positive).
         let a_curv = 0.5 / (r * (1.0 + dr * dr).sqrt());
         let b_curv = 0.5 * (kw - self.rail.curvature_at(u));
         let h = hertz_with(&self.hertz, a_curv, b_curv, self.e_star, penetration);
-        let (normal, longitudinal, lateral) = f.contact_frame(gamma);
+        let (normal, longitudinal, lateral) = f.contact_frame_of(sin_gamma, cos_gamma);
         ContactPatch {
             penetration,
             point: f.track_point(u, z, x),
@@ -2131,6 +2134,16 @@ impl EnvelopePoint {
     fn contact_angle(&self, f: &Frame) -> f64 {
         ((self.st * f.sps - self.radius_slope * f.cps) / self.ct).atan() + f.sf.atan2(f.cf)
     }
+
+    /// (sin gamma, cos gamma) of [`Self::contact_angle`]: from tan g0 = t, (sin g0, cos g0)
+    /// = (t, 1) / sqrt(1 + t^2), turned by the roll's (sin phi', cos phi') of the frame.
+    #[inline]
+    fn contact_normal(&self, f: &Frame) -> (f64, f64) {
+        let t = (self.st * f.sps - self.radius_slope * f.cps) / self.ct;
+        let c0 = 1.0 / (1.0 + t * t).sqrt();
+        let s0 = t * c0;
+        (s0 * f.cf + c0 * f.sf, c0 * f.cf - s0 * f.sf)
+    }
 }
 
 /// The pose in one side's coordinates with its trigonometry.
@@ -2181,7 +2194,17 @@ impl Frame {
     /// coordinates; lateral = normal x longitudinal.
     #[inline]
     fn contact_frame(&self, gamma: f64) -> (Vector3<f64>, Vector3<f64>, Vector3<f64>) {
-        let normal = Vector3::new(0.0, -self.sign * gamma.sin(), gamma.cos());
+        self.contact_frame_of(gamma.sin(), gamma.cos())
+    }
+
+    /// [`Self::contact_frame`] from sin gamma and cos gamma.
+    #[inline]
+    fn contact_frame_of(
+        &self,
+        sin_gamma: f64,
+        cos_gamma: f64,
+    ) -> (Vector3<f64>, Vector3<f64>, Vector3<f64>) {
+        let normal = Vector3::new(0.0, -self.sign * sin_gamma, cos_gamma);
         let longitudinal = Vector3::x();
         (normal, longitudinal, normal.cross(&longitudinal))
     }
@@ -2560,6 +2583,37 @@ mod tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn contact_normal_is_the_contact_angles_sine_and_cosine() {
+        // `describe` takes (sin gamma, cos gamma) from tan g0 and the frame's roll pair instead
+        // of the angle's trigonometry: the same unit vector to round-off, over the tread and
+        // the flange (s -50 .. 28 mm) with roll and yaw.
+        let c = standard();
+        let mut worst = 0.0f64;
+        for (y, yaw, roll) in [(3e-3, 0.0, 0.0), (8e-3, 0.02, 0.004), (-8e-3, -0.04, -0.01)] {
+            let pose = WheelsetPose {
+                y,
+                z: 0.46,
+                roll,
+                yaw,
+            };
+            for side in [Side::Left, Side::Right] {
+                let f = Frame::new(side, &pose);
+                for k in 0..60 {
+                    let s = -0.050 + k as f64 * 1.3e-3 + 0.123e-3;
+                    let e = c.envelope_rate(&f, s);
+                    let gamma = e.contact_angle(&f);
+                    let (sg, cg) = e.contact_normal(&f);
+                    worst = worst
+                        .max((sg - gamma.sin()).abs())
+                        .max((cg - gamma.cos()).abs())
+                        .max((sg.atan2(cg) - gamma).abs());
+                }
+            }
+        }
+        assert!(worst < 1e-14, "{worst:e}");
     }
 
     #[test]
