@@ -579,7 +579,7 @@ fn hertz_default_against_the_reference_over_the_study_cases() {
     // from the flange to its root (a 10-100 kN step of the normal force) makes the dissimilar
     // cases' flange-impact maxima sensitive to the contact search's last digits, so a case is
     // also chaotic where the default's own maxima move by more than 1 % with mu in its last
-    // bits (40 m/s grade 1 dissimilar: its peak N 275.5 kN, 131.6 kN so perturbed; the
+    // bits (40 m/s grade 1 dissimilar: its peak N 131.6 kN, 182.9 kN so perturbed; the
     // reference's is 115.7 kN, and 270.4 kN with its bracketed search's tolerance 1e-9 m
     // instead of 1e-7 m, docs/performance.md, session 12). There only the verdicts and first
     // trip times are asserted.
