@@ -2268,6 +2268,61 @@ mod tests {
         poses
     }
 
+    /// The dense grid of poses of `range_table_scan_finds_the_full_scan_patches`: shifts
+    /// -14..14 mm every 0.35 mm (off the range table's 0.25-mm nodes), yaw -0.04..0.04, roll
+    /// offsets from the rigid contact of -8..8 mrad, overlaps 5..250 um.
+    fn grid_poses(c: &WheelRailContact) -> Vec<WheelsetPose> {
+        let mut poses = Vec::new();
+        for iy in -40i32..=40 {
+            let y = iy as f64 * 0.35e-3;
+            for (k, yaw) in [-0.04, -0.013, 0.0, 0.007, 0.025, 0.04]
+                .into_iter()
+                .enumerate()
+            {
+                let Some((rest, _, _)) = c.rigid_contact(y, yaw, 0.0, 0.0) else {
+                    continue;
+                };
+                for (m, depth) in [5e-6, 40e-6, 110e-6, 250e-6].into_iter().enumerate() {
+                    let droll = [-8e-3, -2.5e-3, 0.0, 3.1e-3, 8e-3]
+                        [(k + m + iy.unsigned_abs() as usize) % 5];
+                    poses.push(WheelsetPose {
+                        z: rest.z - depth,
+                        roll: rest.roll + droll,
+                        ..rest
+                    });
+                }
+            }
+        }
+        poses
+    }
+
+    /// A random walk of the pose about `rest` over `rail_z0` (strips/window.rs's and
+    /// minima_window.rs's tests): `steps` poses, each step from 1 nm to 10 um (and 1e-9 ..
+    /// 1e-5 rad) in every coordinate at once and in the rail height, back at the start every
+    /// 50 steps.
+    pub(super) fn walk_poses(
+        noise: &mut Noise,
+        rest: WheelsetPose,
+        rail_z0: f64,
+        steps: usize,
+    ) -> Vec<(WheelsetPose, f64)> {
+        let (mut pose, mut rail_z) = (rest, rail_z0);
+        let mut walk = Vec::with_capacity(steps);
+        for step in 0..steps {
+            let scale = [1e-9, 1e-8, 1e-7, 3e-7, 1e-6, 1e-5][step % 6];
+            pose.y += scale * noise.next();
+            pose.z += scale * noise.next();
+            pose.roll += scale * noise.next();
+            pose.yaw += scale * noise.next();
+            rail_z += scale * noise.next();
+            if step % 50 == 49 {
+                (pose, rail_z) = (rest, rail_z0);
+            }
+            walk.push((pose, rail_z));
+        }
+        walk
+    }
+
     /// S1002 on UIC60 in the default geometry (shared with the submodules' tests).
     pub(super) fn standard() -> WheelRailContact {
         WheelRailContact::new(
@@ -2359,38 +2414,20 @@ mod tests {
         let c = standard();
         let (mut narrow, mut full) = (Patches::default(), Patches::default());
         let (mut compared, mut two) = (0, 0);
-        for iy in -40i32..=40 {
-            let y = iy as f64 * 0.35e-3;
-            for (k, yaw) in [-0.04, -0.013, 0.0, 0.007, 0.025, 0.04]
-                .into_iter()
-                .enumerate()
-            {
-                let Some((rest, _, _)) = c.rigid_contact(y, yaw, 0.0, 0.0) else {
-                    continue;
-                };
-                for (m, depth) in [5e-6, 40e-6, 110e-6, 250e-6].into_iter().enumerate() {
-                    let droll = [-8e-3, -2.5e-3, 0.0, 3.1e-3, 8e-3]
-                        [(k + m + iy.unsigned_abs() as usize) % 5];
-                    let pose = WheelsetPose {
-                        z: rest.z - depth,
-                        roll: rest.roll + droll,
-                        ..rest
-                    };
-                    for side in [Side::Left, Side::Right] {
-                        c.patches_with(side, &pose, 0.0, 1, true, &mut narrow);
-                        c.patches_with(side, &pose, 0.0, 1, false, &mut full);
-                        assert_eq!(narrow.count, full.count, "{pose:?} {side:?}");
-                        for (a, b) in narrow.as_slice().iter().zip(full.as_slice()) {
-                            assert!(
-                                (a.penetration - b.penetration).abs() <= 1e-12
-                                    && (a.wheel_y - b.wheel_y).abs() <= 1e-12,
-                                "{pose:?} {side:?} {a:?} {b:?}"
-                            );
-                        }
-                        compared += full.count;
-                        two += usize::from(full.count >= 2);
-                    }
+        for pose in grid_poses(&c) {
+            for side in [Side::Left, Side::Right] {
+                c.patches_with(side, &pose, 0.0, 1, true, &mut narrow);
+                c.patches_with(side, &pose, 0.0, 1, false, &mut full);
+                assert_eq!(narrow.count, full.count, "{pose:?} {side:?}");
+                for (a, b) in narrow.as_slice().iter().zip(full.as_slice()) {
+                    assert!(
+                        (a.penetration - b.penetration).abs() <= 1e-12
+                            && (a.wheel_y - b.wheel_y).abs() <= 1e-12,
+                        "{pose:?} {side:?} {a:?} {b:?}"
+                    );
                 }
+                compared += full.count;
+                two += usize::from(full.count >= 2);
             }
         }
         println!("range table: {compared} patches compared, {two} wheels with 2+ patches");
@@ -2417,55 +2454,36 @@ mod tests {
         let (mut a, mut b) = (Patches::default(), Patches::default());
         let (mut compared, mut flange, mut other_minimum) = (0, 0, 0);
         let (mut largest_shift, mut largest_force) = (0.0f64, 0.0f64);
-        for iy in -40i32..=40 {
-            let y = iy as f64 * 0.35e-3;
-            for (k, yaw) in [-0.04, -0.013, 0.0, 0.007, 0.025, 0.04]
-                .into_iter()
-                .enumerate()
-            {
-                let Some((rest, _, _)) = fast.rigid_contact(y, yaw, 0.0, 0.0) else {
-                    continue;
-                };
-                for (m, depth) in [5e-6, 40e-6, 110e-6, 250e-6].into_iter().enumerate() {
-                    let droll = [-8e-3, -2.5e-3, 0.0, 3.1e-3, 8e-3]
-                        [(k + m + iy.unsigned_abs() as usize) % 5];
-                    let pose = WheelsetPose {
-                        z: rest.z - depth,
-                        roll: rest.roll + droll,
-                        ..rest
-                    };
-                    for side in [Side::Left, Side::Right] {
-                        fast.patches(side, &pose, 0.0, &mut a);
-                        reference.patches(side, &pose, 0.0, &mut b);
-                        assert_eq!(a.count, b.count, "{pose:?} {side:?}");
-                        let f = Frame::new(side, &pose);
-                        for (p, q) in a.as_slice().iter().zip(b.as_slice()) {
-                            let shift = (p.wheel_y - q.wheel_y).abs();
-                            let (_, slope_p) = fast.gap_slope(&f, p.wheel_y, 0.0);
-                            let (_, slope_q) = fast.gap_slope(&f, q.wheel_y, 0.0);
-                            let case =
-                                format!("{pose:?} {side:?} {p:?} {q:?} slopes {slope_p} {slope_q}");
-                            if shift > 1e-7 {
-                                let depth_p = p.penetration / p.contact_angle.cos();
-                                let depth_q = q.penetration / q.contact_angle.cos();
-                                assert!(
-                                    slope_p.abs().max(slope_q.abs()) <= 1e-6
-                                        && (depth_p - depth_q).abs() <= 1e-7,
-                                    "{case}"
-                                );
-                                other_minimum += 1;
-                                continue;
-                            }
-                            largest_shift = largest_shift.max(shift);
-                            let force = (p.hertz_force() - q.hertz_force()).abs()
-                                / q.hertz_force().max(1.0);
-                            largest_force = largest_force.max(force);
-                            assert!(force <= 1e-4, "{case}");
-                            flange += usize::from(p.contact_angle.abs() > 0.5);
-                        }
-                        compared += a.count;
+        for pose in grid_poses(&fast) {
+            for side in [Side::Left, Side::Right] {
+                fast.patches(side, &pose, 0.0, &mut a);
+                reference.patches(side, &pose, 0.0, &mut b);
+                assert_eq!(a.count, b.count, "{pose:?} {side:?}");
+                let f = Frame::new(side, &pose);
+                for (p, q) in a.as_slice().iter().zip(b.as_slice()) {
+                    let shift = (p.wheel_y - q.wheel_y).abs();
+                    let (_, slope_p) = fast.gap_slope(&f, p.wheel_y, 0.0);
+                    let (_, slope_q) = fast.gap_slope(&f, q.wheel_y, 0.0);
+                    let case = format!("{pose:?} {side:?} {p:?} {q:?} slopes {slope_p} {slope_q}");
+                    if shift > 1e-7 {
+                        let depth_p = p.penetration / p.contact_angle.cos();
+                        let depth_q = q.penetration / q.contact_angle.cos();
+                        assert!(
+                            slope_p.abs().max(slope_q.abs()) <= 1e-6
+                                && (depth_p - depth_q).abs() <= 1e-7,
+                            "{case}"
+                        );
+                        other_minimum += 1;
+                        continue;
                     }
+                    largest_shift = largest_shift.max(shift);
+                    let force =
+                        (p.hertz_force() - q.hertz_force()).abs() / q.hertz_force().max(1.0);
+                    largest_force = largest_force.max(force);
+                    assert!(force <= 1e-4, "{case}");
+                    flange += usize::from(p.contact_angle.abs() > 0.5);
                 }
+                compared += a.count;
             }
         }
         println!(
@@ -2510,40 +2528,22 @@ mod tests {
         let (mut compared, mut two, mut worst) = (0, 0, 0.0f64);
         for c in [standard(), at_140, worn] {
             let c = c.with_normal_model(NormalModel::Strips);
-            for iy in -40i32..=40 {
-                let y = iy as f64 * 0.35e-3;
-                for (k, yaw) in [-0.04, -0.013, 0.0, 0.007, 0.025, 0.04]
-                    .into_iter()
-                    .enumerate()
-                {
-                    let Some((rest, _, _)) = c.rigid_contact(y, yaw, 0.0, 0.0) else {
-                        continue;
-                    };
-                    for (m, depth) in [5e-6, 40e-6, 110e-6, 250e-6].into_iter().enumerate() {
-                        let droll = [-8e-3, -2.5e-3, 0.0, 3.1e-3, 8e-3]
-                            [(k + m + iy.unsigned_abs() as usize) % 5];
-                        let pose = WheelsetPose {
-                            z: rest.z - depth,
-                            roll: rest.roll + droll,
-                            ..rest
-                        };
-                        for side in [Side::Left, Side::Right] {
-                            c.patches_with(side, &pose, 0.0, 1, true, &mut narrow);
-                            c.patches_with(side, &pose, 0.0, 1, false, &mut full);
-                            assert_eq!(narrow.count, full.count, "{pose:?} {side:?}");
-                            for (a, b) in narrow.as_slice().iter().zip(full.as_slice()) {
-                                let d = (a.hertz_force() - b.hertz_force()).abs()
-                                    / b.hertz_force().max(1.0);
-                                worst = worst.max(d);
-                                assert!(
-                                    d <= 1e-12 && (a.wheel_y - b.wheel_y).abs() <= 1e-12,
-                                    "{pose:?} {side:?} {a:?} {b:?}"
-                                );
-                            }
-                            compared += full.count;
-                            two += usize::from(full.count >= 2);
-                        }
+            for pose in grid_poses(&c) {
+                for side in [Side::Left, Side::Right] {
+                    c.patches_with(side, &pose, 0.0, 1, true, &mut narrow);
+                    c.patches_with(side, &pose, 0.0, 1, false, &mut full);
+                    assert_eq!(narrow.count, full.count, "{pose:?} {side:?}");
+                    for (a, b) in narrow.as_slice().iter().zip(full.as_slice()) {
+                        let d =
+                            (a.hertz_force() - b.hertz_force()).abs() / b.hertz_force().max(1.0);
+                        worst = worst.max(d);
+                        assert!(
+                            d <= 1e-12 && (a.wheel_y - b.wheel_y).abs() <= 1e-12,
+                            "{pose:?} {side:?} {a:?} {b:?}"
+                        );
                     }
+                    compared += full.count;
+                    two += usize::from(full.count >= 2);
                 }
             }
         }

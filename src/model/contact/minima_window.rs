@@ -284,7 +284,7 @@ impl WheelRailContact {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::contact::tests::{loaded_poses, standard, Noise};
+    use crate::model::contact::tests::{loaded_poses, standard, walk_poses, Noise};
     use crate::model::contact::{StripWindow, SCAN_STRIDE};
 
     /// Debug prints each f64 so that it reads back to its bits (and tells -0 from 0).
@@ -322,17 +322,7 @@ mod tests {
         let (mut calls, mut loaded, mut kept_calls) = (0u64, 0usize, 0u64);
         for (side, rest, rail_z0) in loaded_poses(&c) {
             let mut w = StripWindow::new();
-            let (mut pose, mut rail_z) = (rest, rail_z0);
-            for step in 0..400 {
-                let scale = [1e-9, 1e-8, 1e-7, 3e-7, 1e-6, 1e-5][step % 6];
-                pose.y += scale * noise.next();
-                pose.z += scale * noise.next();
-                pose.roll += scale * noise.next();
-                pose.yaw += scale * noise.next();
-                rail_z += scale * noise.next();
-                if step % 50 == 49 {
-                    (pose, rail_z) = (rest, rail_z0);
-                }
+            for (pose, rail_z) in walk_poses(&mut noise, rest, rail_z0, 400) {
                 let before = w.minima_counts().0;
                 let held = w.minima;
                 c.patches_keeping(side, &pose, rail_z, &mut w, &mut kept);
