@@ -761,13 +761,15 @@ pub struct WheelRailContact {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum Refine {
     /// Illinois regula falsi on the analytic slope over the half-stride bracket on the side
-    /// of the lower neighbour, to 0.1 um in s (issue 5; the reference of issue 14).
+    /// of the lower neighbour, to 0.1 um in s (issue 5; the reference of issue 14), and the
+    /// patch's normal from the contact angle's sin and cos.
     Bracketed,
     /// Newton from the vertex of the parabola through the three samples, with its curvature,
     /// then secant steps on the analytic slope until the step is below 10 nm; the bracketed
     /// search where a step leaves the samples' interval, the gap's curvature near the root is
     /// not within a factor of two of the samples' mean, or the root is not on the bracketed
-    /// search's side (issue 14: a third of the slope evaluations; docs/contact.md).
+    /// search's side (issue 14: a third of the slope evaluations; docs/contact.md); the
+    /// patch's normal without trigonometry (`EnvelopePoint::contact_normal`).
     #[default]
     FromVertex,
 }
@@ -1450,9 +1452,16 @@ impl WheelRailContact {
         // Normal of the envelope before roll: (-sin g0, cos g0) with
         // tan g0 = (sin(theta) sin(psi') - r' cos(psi')) / cos(theta); roll adds phi'. The
         // sine and cosine of gamma = g0 + phi' from tan g0 and the frame's unit pair
-        // (sin phi', cos phi') without trigonometry (issue 14), the angle from them.
-        let (sin_gamma, cos_gamma) = self.envelope_rate(f, s).contact_normal(f);
-        let gamma = sin_gamma.atan2(cos_gamma);
+        // (sin phi', cos phi') without trigonometry (issue 14), the angle from them; the
+        // reference search (`Refine::Bracketed`) keeps the angle and its sin and cos.
+        let e = self.envelope_rate(f, s);
+        let (sin_gamma, cos_gamma, gamma) = if self.refine == Refine::Bracketed {
+            let gamma = e.contact_angle(f);
+            (gamma.sin(), gamma.cos(), gamma)
+        } else {
+            let (sin_gamma, cos_gamma) = e.contact_normal(f);
+            (sin_gamma, cos_gamma, sin_gamma.atan2(cos_gamma))
+        };
         let penetration = -gap * cos_gamma;
         // Relative curvatures: rolling, the wheel's normal curvature cos(angle)/r;
         // lateral, wheel profile minus rail profile curvature (signs: convex positive).
