@@ -2560,12 +2560,10 @@ mod tests {
         assert!(compared > 4000 && two > 10, "{compared} {two}");
     }
 
-    #[test]
-    fn gap_slope_is_the_derivative_of_the_gap() {
-        // The gap of `gap_slope` is `gap_at`'s, and the analytic d(gap)/ds equals the central
-        // difference of the gap (1 um step), away from the wheel table's nodes: with yaw the envelope uses dr/ds, whose derivative
-        // jumps at the nodes of the C1 Hermite wheel, so there the slope has a small step.
-        let c = standard();
+    /// Frames of three poses (centred, yawed and rolled both ways) on both sides, each with
+    /// 60 profile coordinates from -50 to 28 mm off the wheel table's nodes: tread and flange.
+    fn envelope_samples() -> Vec<(Frame, f64)> {
+        let mut samples = Vec::new();
         for (y, yaw, roll) in [(3e-3, 0.0, 0.0), (8e-3, 0.02, 0.004), (-8e-3, -0.04, -0.01)] {
             let pose = WheelsetPose {
                 y,
@@ -2575,22 +2573,31 @@ mod tests {
             };
             for side in [Side::Left, Side::Right] {
                 let f = Frame::new(side, &pose);
-                for k in 0..60 {
-                    let s = -0.050 + k as f64 * 1.3e-3 + 0.123e-3;
-                    let (g, d) = c.gap_slope(&f, s, 0.0);
-                    let h = 1e-6;
-                    let fd = (c.gap_at(&f, s + h, 0.0) - c.gap_at(&f, s - h, 0.0)) / (2.0 * h);
-                    if g.abs() > 0.5 {
-                        continue;
-                    }
-                    // Bit for bit: `refine_slope` returns this gap for `gap_at`'s.
-                    assert_eq!(g.to_bits(), c.gap_at(&f, s, 0.0).to_bits(), "s {s}");
-                    assert!(
-                        (d - fd).abs() < 1e-3 * (1.0 + fd.abs()),
-                        "s {s} y {y} {side:?}: {d} vs {fd}"
-                    );
-                }
+                samples.extend((0..60).map(|k| (f, -0.050 + k as f64 * 1.3e-3 + 0.123e-3)));
             }
+        }
+        samples
+    }
+
+    #[test]
+    fn gap_slope_is_the_derivative_of_the_gap() {
+        // The gap of `gap_slope` is `gap_at`'s, and the analytic d(gap)/ds equals the central
+        // difference of the gap (1 um step), away from the wheel table's nodes: with yaw the envelope uses dr/ds, whose derivative
+        // jumps at the nodes of the C1 Hermite wheel, so there the slope has a small step.
+        let c = standard();
+        for (f, s) in envelope_samples() {
+            let (g, d) = c.gap_slope(&f, s, 0.0);
+            let h = 1e-6;
+            let fd = (c.gap_at(&f, s + h, 0.0) - c.gap_at(&f, s - h, 0.0)) / (2.0 * h);
+            if g.abs() > 0.5 {
+                continue;
+            }
+            // Bit for bit: `refine_slope` returns this gap for `gap_at`'s.
+            assert_eq!(g.to_bits(), c.gap_at(&f, s, 0.0).to_bits(), "s {s}");
+            assert!(
+                (d - fd).abs() < 1e-3 * (1.0 + fd.abs()),
+                "s {s} {f:?}: {d} vs {fd}"
+            );
         }
     }
 
@@ -2601,26 +2608,14 @@ mod tests {
         // the flange (s -50 .. 28 mm) with roll and yaw.
         let c = standard();
         let mut worst = 0.0f64;
-        for (y, yaw, roll) in [(3e-3, 0.0, 0.0), (8e-3, 0.02, 0.004), (-8e-3, -0.04, -0.01)] {
-            let pose = WheelsetPose {
-                y,
-                z: 0.46,
-                roll,
-                yaw,
-            };
-            for side in [Side::Left, Side::Right] {
-                let f = Frame::new(side, &pose);
-                for k in 0..60 {
-                    let s = -0.050 + k as f64 * 1.3e-3 + 0.123e-3;
-                    let e = c.envelope_rate(&f, s);
-                    let gamma = e.contact_angle(&f);
-                    let (sg, cg) = e.contact_normal(&f);
-                    worst = worst
-                        .max((sg - gamma.sin()).abs())
-                        .max((cg - gamma.cos()).abs())
-                        .max((sg.atan2(cg) - gamma).abs());
-                }
-            }
+        for (f, s) in envelope_samples() {
+            let e = c.envelope_rate(&f, s);
+            let gamma = e.contact_angle(&f);
+            let (sg, cg) = e.contact_normal(&f);
+            worst = worst
+                .max((sg - gamma.sin()).abs())
+                .max((cg - gamma.cos()).abs())
+                .max((sg.atan2(cg) - gamma).abs());
         }
         assert!(worst < 1e-14, "{worst:e}");
     }
