@@ -640,34 +640,142 @@ impl<const N: usize> LuFactors<N> {
                 b.swap_rows(k, p);
             }
         }
-        // Column j of the factors is lu[j N .. j N + N] (column-major). The loops run on
-        // slices, so they carry no bounds checks and the axpy vectorises; the operations and
-        // their order are those of the indexed loops, so the result has the same bits.
+        // Column j of the factors is lu[j N .. j N + N] (column-major). Each x_i receives
+        // the updates x_i -= l_ij x_j in the order of the column-oriented substitution (j
+        // ascending forwards, descending backwards), so the result has its bits; the columns
+        // are taken four at a time, so that each x_i below a block is loaded and stored once
+        // per block instead of once per column (the rows' loop vectorises).
         let lu = self.lu.as_slice();
         let x = b.as_mut_slice();
-        // Forward substitution with unit L, column oriented.
-        for j in 0..N {
-            let bj = x[j];
-            if bj != 0.0 {
-                let column = &lu[j * N + j + 1..j * N + N];
-                for (xi, l) in x[j + 1..].iter_mut().zip(column) {
-                    *xi -= l * bj;
+        // Forward substitution with unit L.
+        let mut j = 0;
+        while j < N {
+            let w = (N - j).min(BLOCK);
+            let end = j + w;
+            // The block's own triangle, column by column.
+            if w == BLOCK {
+                let l = |r: usize, c: usize| lu[(j + c) * N + j + r];
+                let mut t = [x[j], x[j + 1], x[j + 2], x[j + 3]];
+                if t[0] != 0.0 {
+                    t[1] -= l(1, 0) * t[0];
+                    t[2] -= l(2, 0) * t[0];
+                    t[3] -= l(3, 0) * t[0];
+                }
+                if t[1] != 0.0 {
+                    t[2] -= l(2, 1) * t[1];
+                    t[3] -= l(3, 1) * t[1];
+                }
+                if t[2] != 0.0 {
+                    t[3] -= l(3, 2) * t[2];
+                }
+                x[j..end].copy_from_slice(&t);
+            } else {
+                for c in j..end {
+                    let bc = x[c];
+                    if bc != 0.0 {
+                        for r in c + 1..end {
+                            x[r] -= lu[c * N + r] * bc;
+                        }
+                    }
                 }
             }
+            let rows = N - end;
+            let (head, below) = x.split_at_mut(end);
+            let xb = &head[j..end];
+            if w == BLOCK && xb.iter().all(|&v| v != 0.0) {
+                let column = |c: usize| &lu[(j + c) * N + end..(j + c) * N + end + rows];
+                let (l0, l1, l2, l3) = (column(0), column(1), column(2), column(3));
+                let (x0, x1, x2, x3) = (xb[0], xb[1], xb[2], xb[3]);
+                let below = &mut below[..rows];
+                for r in 0..rows {
+                    let mut v = below[r];
+                    v -= l0[r] * x0;
+                    v -= l1[r] * x1;
+                    v -= l2[r] * x2;
+                    v -= l3[r] * x3;
+                    below[r] = v;
+                }
+            } else {
+                // A zero x_j skips its column, as the column-oriented substitution does (the
+                // sign of a zero would differ otherwise).
+                for (c, &bc) in xb.iter().enumerate() {
+                    if bc != 0.0 {
+                        let column = &lu[(j + c) * N + end..(j + c) * N + N];
+                        for (xi, l) in below.iter_mut().zip(column) {
+                            *xi -= l * bc;
+                        }
+                    }
+                }
+            }
+            j = end;
         }
-        // Back substitution with U, column oriented.
-        for j in (0..N).rev() {
-            x[j] /= lu[j * N + j];
-            let bj = x[j];
-            if bj != 0.0 {
-                let column = &lu[j * N..j * N + j];
-                for (xi, u) in x[..j].iter_mut().zip(column) {
-                    *xi -= u * bj;
+        // Back substitution with U.
+        let mut j = N;
+        while j > 0 {
+            let w = j.min(BLOCK);
+            let lo = j - w;
+            if w == BLOCK {
+                let u = |r: usize, c: usize| lu[(lo + c) * N + lo + r];
+                let mut t = [x[lo], x[lo + 1], x[lo + 2], x[lo + 3]];
+                t[3] /= u(3, 3);
+                if t[3] != 0.0 {
+                    t[0] -= u(0, 3) * t[3];
+                    t[1] -= u(1, 3) * t[3];
+                    t[2] -= u(2, 3) * t[3];
+                }
+                t[2] /= u(2, 2);
+                if t[2] != 0.0 {
+                    t[0] -= u(0, 2) * t[2];
+                    t[1] -= u(1, 2) * t[2];
+                }
+                t[1] /= u(1, 1);
+                if t[1] != 0.0 {
+                    t[0] -= u(0, 1) * t[1];
+                }
+                t[0] /= u(0, 0);
+                x[lo..j].copy_from_slice(&t);
+            } else {
+                for c in (lo..j).rev() {
+                    x[c] /= lu[c * N + c];
+                    let bc = x[c];
+                    if bc != 0.0 {
+                        for r in lo..c {
+                            x[r] -= lu[c * N + r] * bc;
+                        }
+                    }
                 }
             }
+            let (above, tail) = x.split_at_mut(lo);
+            let xb = &tail[..w];
+            if w == BLOCK && xb.iter().all(|&v| v != 0.0) {
+                let column = |c: usize| &lu[(lo + c) * N..(lo + c) * N + lo];
+                let (u0, u1, u2, u3) = (column(0), column(1), column(2), column(3));
+                let (x0, x1, x2, x3) = (xb[0], xb[1], xb[2], xb[3]);
+                for r in 0..lo {
+                    let mut v = above[r];
+                    v -= u3[r] * x3;
+                    v -= u2[r] * x2;
+                    v -= u1[r] * x1;
+                    v -= u0[r] * x0;
+                    above[r] = v;
+                }
+            } else {
+                for (c, &bc) in xb.iter().enumerate().rev() {
+                    if bc != 0.0 {
+                        let column = &lu[(lo + c) * N..(lo + c) * N + lo];
+                        for (xi, u) in above.iter_mut().zip(column) {
+                            *xi -= u * bc;
+                        }
+                    }
+                }
+            }
+            j = lo;
         }
     }
 }
+
+/// Columns per block of [`LuFactors::solve_in_place`]'s substitutions.
+const BLOCK: usize = 4;
 
 /// Iteration matrices by forward differences of the residual, for systems without analytic
 /// tangents: `mass` column j = (r(a + da e_j) - r) / da, and likewise `damping` (v) and
@@ -2905,6 +3013,68 @@ mod tests {
             "{:e}",
             (b - x).amax()
         );
+    }
+
+    /// The column-oriented substitutions, one column at a time (what the blocked
+    /// `substitute` must reproduce bit for bit).
+    fn column_substitution<const N: usize>(lu: &LuFactors<N>, b: &mut Vector<N>) {
+        for k in 0..N {
+            b.swap_rows(k, lu.pivot[k]);
+        }
+        for j in 0..N {
+            let bj = b[j];
+            if bj != 0.0 {
+                for i in j + 1..N {
+                    b[i] -= lu.lu[(i, j)] * bj;
+                }
+            }
+        }
+        for j in (0..N).rev() {
+            b[j] /= lu.lu[(j, j)];
+            let bj = b[j];
+            if bj != 0.0 {
+                for i in 0..j {
+                    b[i] -= lu.lu[(i, j)] * bj;
+                }
+            }
+        }
+    }
+
+    /// `solve_in_place` against `column_substitution` for right-hand sides with exact zeros
+    /// of both signs (the skipped columns) and entries over seven decades.
+    fn blocked_solve_is_the_column_solve<const N: usize>() {
+        let a = Matrix::<N>::from_fn(|i, j| {
+            ((i * 5 + j * 11) as f64).cos() + if i == j { 2e-3 } else { 0.0 }
+        });
+        let mut lu = LuFactors::<N>::default();
+        lu.factor(&a).unwrap();
+        for k in 0..6 {
+            let b = Vector::<N>::from_fn(|i, _| match (i + k) % (k + 2) {
+                0 => 0.0,
+                1 if k % 2 == 1 => -0.0,
+                _ => ((i * 3 + k) as f64).sin() * 10f64.powi(i as i32 % 7 - 3),
+            });
+            let (mut blocked, mut column) = (b, b);
+            lu.solve_in_place(&mut blocked);
+            column_substitution(&lu, &mut column);
+            for i in 0..N {
+                assert_eq!(
+                    blocked[i].to_bits(),
+                    column[i].to_bits(),
+                    "N {N}, x[{i}], b {k}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn lu_solve_in_blocks_is_the_column_oriented_solve_bit_for_bit() {
+        // 48: the rigid wagon; 56: with the rail heads; 7 and 50: a last block narrower
+        // than four columns.
+        blocked_solve_is_the_column_solve::<48>();
+        blocked_solve_is_the_column_solve::<56>();
+        blocked_solve_is_the_column_solve::<7>();
+        blocked_solve_is_the_column_solve::<50>();
     }
 
     #[test]
