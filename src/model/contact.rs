@@ -90,6 +90,40 @@ pub struct WheelsetPose {
     pub yaw: f64,
 }
 
+/// The sines and cosines of a pose's roll and yaw, from which each wheel's frame is built: a
+/// caller that has them (the wagon's body kinematics, `bodies::Trig`, the same `sin_cos` of
+/// the same angles) passes them, so that the two wheels of a wheelset share one evaluation
+/// (the right wheel's frame is the mirror: sin(-x) = -sin x, cos(-x) = cos x).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PoseTrig {
+    /// sin and cos of [`WheelsetPose::roll`], 1.
+    pub sin_roll: f64,
+    pub cos_roll: f64,
+    /// sin and cos of [`WheelsetPose::yaw`], 1.
+    pub sin_yaw: f64,
+    pub cos_yaw: f64,
+}
+
+impl PoseTrig {
+    /// The pose's own roll and yaw, sine and cosine.
+    #[inline]
+    pub fn of(pose: &WheelsetPose) -> PoseTrig {
+        let (sin_roll, cos_roll) = pose.roll.sin_cos();
+        let (sin_yaw, cos_yaw) = pose.yaw.sin_cos();
+        PoseTrig {
+            sin_roll,
+            cos_roll,
+            sin_yaw,
+            cos_yaw,
+        }
+    }
+
+    /// The four values' bits (NaN poses compare too).
+    pub fn bits(&self) -> [u64; 4] {
+        [self.sin_roll, self.cos_roll, self.sin_yaw, self.cos_yaw].map(f64::to_bits)
+    }
+}
+
 /// One contact patch of a wheel on its rail.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ContactPatch {
@@ -1614,12 +1648,17 @@ impl WheelRailContact {
         &self,
         side: Side,
         pose: &WheelsetPose,
+        trig: &PoseTrig,
         rail_z: f64,
         window: &mut StripWindow,
         out: &mut Patches,
     ) {
+        debug_assert!(
+            trig.bits() == PoseTrig::of(pose).bits(),
+            "the pose's own trigonometry: {trig:?} for {pose:?}"
+        );
         if self.normal_model == NormalModel::Hertz {
-            self.hertz_patches_keeping(side, pose, rail_z, &mut window.minima, out);
+            self.hertz_patches_keeping(side, pose, trig, rail_z, &mut window.minima, out);
             return;
         }
         if self.normal_model != NormalModel::Strips {
@@ -1631,7 +1670,7 @@ impl WheelRailContact {
             window.forget();
             return;
         }
-        self.strip_patches_keeping(side, pose, rail_z, window, out);
+        self.strip_patches_keeping(side, pose, trig, rail_z, window, out);
     }
 
     /// [`WheelRailContact::patches`] with the scan's stride and whether the range table may
@@ -2171,11 +2210,17 @@ struct Frame {
 impl Frame {
     #[inline]
     fn new(side: Side, pose: &WheelsetPose) -> Frame {
+        Frame::with_trig(side, pose, &PoseTrig::of(pose))
+    }
+
+    /// [`Frame::new`] with the pose's trigonometry given (`trig` is `PoseTrig::of(pose)`).
+    #[inline]
+    fn with_trig(side: Side, pose: &WheelsetPose, trig: &PoseTrig) -> Frame {
         let sign = side.sign();
-        let (roll, yaw) = (sign * pose.roll, sign * pose.yaw);
+        // The side's roll and yaw are sign x the pose's.
+        let (sr, cr) = (sign * trig.sin_roll, trig.cos_roll);
+        let (sy, cy) = (sign * trig.sin_yaw, trig.cos_yaw);
         // Same axle direction as yaw-then-roll, written as roll-then-yaw about track axes.
-        let (sr, cr) = roll.sin_cos();
-        let (sy, cy) = yaw.sin_cos();
         let sps = sy * cr;
         let cps = (1.0 - sps * sps).sqrt();
         // phi' = atan2(sin phi, cos psi cos phi); its sine and cosine without the atan2.
@@ -2618,6 +2663,61 @@ mod tests {
                 .max((sg.atan2(cg) - gamma).abs());
         }
         assert!(worst < 1e-14, "{worst:e}");
+    }
+
+    #[test]
+    fn a_wheels_frame_from_the_poses_trigonometry_is_its_own_bit_for_bit() {
+        // The wagon passes the kinematics' sin_cos of the wheelset's roll and yaw to both
+        // wheels; the right wheel's side roll and yaw are their negatives, whose sin_cos the
+        // frame used to evaluate itself. Over roll and yaw of both signs from 1e-300 to 0.3 rad
+        // and exact zeros, the frame must be that one to the bit (a libm whose sin is not odd
+        // or cos not even to the bit would fail here: then only round-off would differ).
+        let mut angles = vec![0.0, -0.0];
+        for k in 0..400 {
+            let x = 0.3 * (k as f64 * 0.37).sin().abs() * 10f64.powi(-(k % 9) * 2);
+            angles.extend([x, -x, 1e-300 * (k + 1) as f64]);
+        }
+        let bits =
+            |f: &Frame| [f.sign, f.yw, f.z, f.sf, f.cf, f.sps, f.cps, f.tps].map(f64::to_bits);
+        for (i, &roll) in angles.iter().enumerate() {
+            let yaw = angles[(i * 7 + 3) % angles.len()];
+            let pose = WheelsetPose {
+                y: 3e-3 * roll.signum(),
+                z: 0.457,
+                roll,
+                yaw,
+            };
+            for side in [Side::Left, Side::Right] {
+                let sign = side.sign();
+                let own = PoseTrig::of(&WheelsetPose {
+                    roll: sign * roll,
+                    yaw: sign * yaw,
+                    ..pose
+                });
+                // The frame's own trigonometry of the side's angles, written as it was.
+                let sps = own.sin_yaw * own.cos_roll;
+                let cps = (1.0 - sps * sps).sqrt();
+                let h = (own.sin_roll * own.sin_roll
+                    + own.cos_yaw * own.cos_yaw * own.cos_roll * own.cos_roll)
+                    .sqrt();
+                let reference = Frame {
+                    sign,
+                    yw: sign * pose.y,
+                    z: pose.z,
+                    sf: own.sin_roll / h,
+                    cf: own.cos_yaw * own.cos_roll / h,
+                    sps,
+                    cps,
+                    tps: sps / cps,
+                };
+                let shared = Frame::with_trig(side, &pose, &PoseTrig::of(&pose));
+                assert_eq!(
+                    bits(&shared),
+                    bits(&reference),
+                    "roll {roll:e}, yaw {yaw:e}, {side:?}"
+                );
+            }
+        }
     }
 
     #[test]

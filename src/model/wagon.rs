@@ -62,7 +62,9 @@ use crate::model::alignment::Alignment;
 use crate::model::bodies::{
     self, BodyError, RigidBody, Vector6, Wheelset, PITCH, ROLL, X, Y, YAW, Z,
 };
-use crate::model::contact::{normal_force, Patches, StripWindow, WheelRailContact, WheelsetPose};
+use crate::model::contact::{
+    normal_force, Patches, PoseTrig, StripWindow, WheelRailContact, WheelsetPose,
+};
 use crate::model::creep::{creepage, CreepSolver};
 use crate::model::newmark::{
     finite_difference_tangents, IterationMatrices, LuFactors, Matrix, SecondOrderSystem,
@@ -1089,10 +1091,19 @@ impl Wagon {
             roll: kin.q[ROLL],
             yaw: kin.q[YAW],
         };
+        // The kinematics' sin_cos of the same roll and yaw (`Trig::of_frame`, `Trig::of` on a
+        // curve), shared by the wheelset's two wheels.
+        let trig = PoseTrig {
+            sin_roll: kin.trig.sf,
+            cos_roll: kin.trig.cf,
+            sin_yaw: kin.trig.sp,
+            cos_yaw: kin.trig.cp,
+        };
         let mut patches = self.patches;
         self.contact.patches_keeping(
             side,
             &pose,
+            &trig,
             rail.z + input.z,
             &mut self.strip_windows.borrow_mut()[i][side as usize],
             &mut patches,

@@ -31,8 +31,8 @@
 
 use super::gap_bound::NodeSpread;
 use super::{
-    parabola_may_touch, pose_is_finite, Candidate, Frame, MinimaFinder, Patches, WheelRailContact,
-    WheelsetPose, MAX_CANDIDATES, MAX_MINIMA,
+    parabola_may_touch, pose_is_finite, Candidate, Frame, MinimaFinder, Patches, PoseTrig,
+    WheelRailContact, WheelsetPose, MAX_CANDIDATES, MAX_MINIMA,
 };
 use crate::model::profile::Side;
 
@@ -235,6 +235,7 @@ impl WheelRailContact {
         &self,
         side: Side,
         pose: &WheelsetPose,
+        trig: &PoseTrig,
         rail_z: f64,
         record: &mut MinimaRecord,
         out: &mut Patches,
@@ -244,7 +245,7 @@ impl WheelRailContact {
             record.forget();
             return;
         }
-        let f = Frame::new(side, pose);
+        let f = Frame::with_trig(side, pose, trig);
         // The scan's window (`scan` with the stride 1 and the range table).
         let (i0, i1) = self.reach(&f);
         let (i0, i1) = self.window(&f, i0, i1);
@@ -325,7 +326,7 @@ mod tests {
             for (pose, rail_z) in walk_poses(&mut noise, rest, rail_z0, 400) {
                 let before = w.minima_counts().0;
                 let held = w.minima;
-                c.patches_keeping(side, &pose, rail_z, &mut w, &mut kept);
+                c.patches_keeping(side, &pose, &PoseTrig::of(&pose), rail_z, &mut w, &mut kept);
                 c.patches(side, &pose, rail_z, &mut full);
                 assert_eq!(bits(&kept), bits(&full), "{side:?} {pose:?} {rail_z:e}");
                 if w.minima_counts().0 > before {
@@ -386,7 +387,7 @@ mod tests {
         for side in [Side::Left, Side::Right] {
             let mut w = StripWindow::new();
             let mut out = Patches::default();
-            c.patches_keeping(side, &rest, 0.0, &mut w, &mut out);
+            c.patches_keeping(side, &rest, &PoseTrig::of(&rest), 0.0, &mut w, &mut out);
             let held = w.minima;
             let (first, _) = scanned(&c, side, &rest, 0.0);
             let (mut moved, mut kept_at) = (false, 0);

@@ -40,7 +40,7 @@ use super::{
     batch, hertz_shape, hertz_stiffness, ContactPatch, Frame, HertzTable, Patches,
     WheelRailContact, WheelTable, MAX_PATCHES, MIN_CURVATURE,
 };
-use crate::model::contact::WheelsetPose;
+use crate::model::contact::{PoseTrig, WheelsetPose};
 use crate::model::profile::Side;
 
 pub(super) mod window;
@@ -629,7 +629,7 @@ impl WheelRailContact {
         out: &mut Patches,
     ) {
         out.count = 0;
-        let Some(span) = self.strip_span(side, pose, narrow) else {
+        let Some(span) = self.strip_span(side, pose, &PoseTrig::of(pose), narrow) else {
             return;
         };
         let mut cache = GapCache::empty();
@@ -768,9 +768,10 @@ impl WheelRailContact {
         &self,
         side: Side,
         pose: &WheelsetPose,
+        trig: &PoseTrig,
         narrow: bool,
     ) -> Option<(Frame, usize, usize, usize, usize)> {
-        let f = Frame::new(side, pose);
+        let f = Frame::with_trig(side, pose, trig);
         let (reach_lo, reach_hi) = self.reach(&f);
         if reach_hi < reach_lo + 2 {
             return None;
@@ -977,7 +978,9 @@ mod tests {
         out: &mut Patches,
     ) {
         out.count = 0;
-        let Some((f, reach_lo, last, mut lo, hi)) = c.strip_span(side, pose, narrow) else {
+        let Some((f, reach_lo, last, mut lo, hi)) =
+            c.strip_span(side, pose, &PoseTrig::of(pose), narrow)
+        else {
             return;
         };
         let w = &c.wheel;

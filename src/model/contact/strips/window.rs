@@ -92,7 +92,7 @@ use crate::model::contact::gap_bound::NodeSpread;
 #[cfg(test)]
 use crate::model::contact::gap_bound::ROUND_OFF;
 use crate::model::contact::minima_window::MinimaRecord;
-use crate::model::contact::{Frame, Patches, WheelRailContact, WheelsetPose};
+use crate::model::contact::{Frame, Patches, PoseTrig, WheelRailContact, WheelsetPose};
 use crate::model::profile::Side;
 
 /// Most strip ranges a kept window holds (1-3 in running; more: not kept).
@@ -610,12 +610,13 @@ impl WheelRailContact {
         &self,
         side: Side,
         pose: &WheelsetPose,
+        trig: &PoseTrig,
         rail_z: f64,
         window: &mut StripWindow,
         out: &mut Patches,
     ) {
         out.count = 0;
-        let Some(span) = self.strip_span(side, pose, true) else {
+        let Some(span) = self.strip_span(side, pose, trig, true) else {
             window.forget();
             return;
         };
@@ -663,7 +664,7 @@ mod tests {
     /// A fresh full walk at a pose: its record.
     fn walked(c: &WheelRailContact, side: Side, pose: &WheelsetPose, rail_z: f64) -> StripWindow {
         let (mut w, mut out) = (StripWindow::new(), Patches::default());
-        c.patches_keeping(side, pose, rail_z, &mut w, &mut out);
+        c.patches_keeping(side, pose, &PoseTrig::of(pose), rail_z, &mut w, &mut out);
         w
     }
 
@@ -681,7 +682,7 @@ mod tests {
         for (side, rest, rail_z0) in loaded_poses(&c) {
             let mut w = StripWindow::new();
             for (pose, rail_z) in walk_poses(&mut noise, rest, rail_z0, 400) {
-                c.patches_keeping(side, &pose, rail_z, &mut w, &mut kept);
+                c.patches_keeping(side, &pose, &PoseTrig::of(&pose), rail_z, &mut w, &mut kept);
                 c.patches(side, &pose, rail_z, &mut full);
                 assert_eq!(bits(&kept), bits(&full), "{side:?} {pose:?} {rail_z:e}");
                 calls += 1;
@@ -758,14 +759,16 @@ mod tests {
                         z: rest.z + sign * dz,
                         ..rest
                     };
-                    let span = c.strip_span(side, &pose, true).unwrap();
+                    let span = c
+                        .strip_span(side, &pose, &PoseTrig::of(&pose), true)
+                        .unwrap();
                     assert_eq!(
                         w0.walk.proven(&c, &span, rail_z),
                         proven,
                         "{side:?} {pose:?}"
                     );
                     let mut w = w0.clone();
-                    c.patches_keeping(side, &pose, rail_z, &mut w, &mut out);
+                    c.patches_keeping(side, &pose, &PoseTrig::of(&pose), rail_z, &mut w, &mut out);
                     c.patches(side, &pose, rail_z, &mut full);
                     assert_eq!(bits(&out), bits(&full), "{side:?} {pose:?}");
                     if proven {
@@ -813,7 +816,7 @@ mod tests {
             };
             let check = |axis: usize, t: f64| {
                 let (p, rz) = moved(axis, t);
-                let span = c.strip_span(side, &p, true).unwrap();
+                let span = c.strip_span(side, &p, &PoseTrig::of(&p), true).unwrap();
                 let mut w = w0.clone();
                 assert!(
                     !w0.walk.proven(&c, &span, rz) && !w.walk.holds(&c, &span, rz),
