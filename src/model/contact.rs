@@ -1154,17 +1154,32 @@ impl WheelRailContact {
         rail_z: f64,
         stride: usize,
         narrow: bool,
-        mut visit: impl FnMut(usize, f64),
+        visit: impl FnMut(usize, f64),
     ) -> Frame {
         let f = Frame::new(side, pose);
-        let w = &self.wheel;
-        let n = w.radius.len();
         let (i0, i1) = self.reach(&f);
         let (i0, i1) = if narrow {
             self.window(&f, i0, i1)
         } else {
             (i0, i1)
         };
+        self.scan_span(&f, i0, i1, stride, rail_z, visit);
+        f
+    }
+
+    /// [`Self::scan`] in frame `f` over the samples [i0, i1) (the reach or its window).
+    #[inline]
+    fn scan_span(
+        &self,
+        f: &Frame,
+        i0: usize,
+        i1: usize,
+        stride: usize,
+        rail_z: f64,
+        mut visit: impl FnMut(usize, f64),
+    ) {
+        let w = &self.wheel;
+        let n = w.radius.len();
         // Every `stride`-th sample; `refine` then works on the full table.
         let i0 = i0 - i0 % stride;
         let i1 = i1.min(n).max(i0);
@@ -1181,7 +1196,7 @@ impl WheelRailContact {
             let first = i0 + done * stride;
             if stride == 1 {
                 // The same gaps, evaluated in blocks (contact/batch.rs).
-                self.node_gaps_all(&f, rail_z, first, &mut gaps[..m]);
+                self.node_gaps_all(f, rail_z, first, &mut gaps[..m]);
             } else {
                 for (k, g) in gaps[..m].iter_mut().enumerate() {
                     let i = first + k * stride;
@@ -1199,7 +1214,6 @@ impl WheelRailContact {
             }
             done += m;
         }
-        f
     }
 
     /// Vertical gap of the envelope at continuous profile coordinate `s`.

@@ -32,7 +32,7 @@
 use super::gap_bound::NodeSpread;
 use super::{
     parabola_may_touch, pose_is_finite, Candidate, Frame, MinimaFinder, Patches, PoseTrig,
-    WheelRailContact, WheelsetPose, MAX_CANDIDATES, MAX_MINIMA,
+    WheelRailContact, WheelsetPose, MAX_CANDIDATES, MAX_MINIMA, SCAN_STRIDE,
 };
 use crate::model::profile::Side;
 
@@ -247,8 +247,8 @@ impl WheelRailContact {
         }
         let f = Frame::with_trig(side, pose, trig);
         // The scan's window (`scan` with the stride 1 and the range table).
-        let (i0, i1) = self.reach(&f);
-        let (i0, i1) = self.window(&f, i0, i1);
+        let (reach_lo, reach_hi) = self.reach(&f);
+        let (i0, i1) = self.window(&f, reach_lo, reach_hi);
         let span = (i0, i1.min(self.wheel.radius.len()).max(i0));
         let mut cands = [Candidate::default(); MAX_CANDIDATES];
         if let Some(n) = record.keep(self, &f, rail_z, span, &mut cands) {
@@ -260,7 +260,11 @@ impl WheelRailContact {
         if len > MAX_WINDOW {
             record.forget();
             record.scanned += 1;
-            self.patches(side, pose, rail_z, out);
+            // `patches` in this frame and window (`scan` of the same samples).
+            let mut finder = MinimaFinder::new(SCAN_STRIDE);
+            self.scan_span(&f, i0, i1, SCAN_STRIDE, rail_z, |i, g| finder.visit(i, g));
+            let (cands, n) = (&mut finder.cands, finder.n_cands);
+            self.patches_from_candidates(&f, cands, n, SCAN_STRIDE, rail_z, out);
             return;
         }
         // The scan, with the rail slope bounds beside the gaps (the same gap bits).
