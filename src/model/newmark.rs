@@ -684,17 +684,8 @@ impl<const N: usize> LuFactors<N> {
             let xb = &head[j..end];
             if w == BLOCK && xb.iter().all(|&v| v != 0.0) {
                 let column = |c: usize| &lu[(j + c) * N + end..(j + c) * N + end + rows];
-                let (l0, l1, l2, l3) = (column(0), column(1), column(2), column(3));
-                let (x0, x1, x2, x3) = (xb[0], xb[1], xb[2], xb[3]);
-                let below = &mut below[..rows];
-                for r in 0..rows {
-                    let mut v = below[r];
-                    v -= l0[r] * x0;
-                    v -= l1[r] * x1;
-                    v -= l2[r] * x2;
-                    v -= l3[r] * x3;
-                    below[r] = v;
-                }
+                let columns = [column(0), column(1), column(2), column(3)];
+                subtract_columns(&mut below[..rows], columns, [xb[0], xb[1], xb[2], xb[3]]);
             } else {
                 // A zero x_j skips its column, as the column-oriented substitution does (the
                 // sign of a zero would differ otherwise).
@@ -749,16 +740,9 @@ impl<const N: usize> LuFactors<N> {
             let xb = &tail[..w];
             if w == BLOCK && xb.iter().all(|&v| v != 0.0) {
                 let column = |c: usize| &lu[(lo + c) * N..(lo + c) * N + lo];
-                let (u0, u1, u2, u3) = (column(0), column(1), column(2), column(3));
-                let (x0, x1, x2, x3) = (xb[0], xb[1], xb[2], xb[3]);
-                for r in 0..lo {
-                    let mut v = above[r];
-                    v -= u3[r] * x3;
-                    v -= u2[r] * x2;
-                    v -= u1[r] * x1;
-                    v -= u0[r] * x0;
-                    above[r] = v;
-                }
+                // Backwards: the columns in descending order.
+                let columns = [column(3), column(2), column(1), column(0)];
+                subtract_columns(above, columns, [xb[3], xb[2], xb[1], xb[0]]);
             } else {
                 for (c, &bc) in xb.iter().enumerate().rev() {
                     if bc != 0.0 {
@@ -776,6 +760,22 @@ impl<const N: usize> LuFactors<N> {
 
 /// Columns per block of [`LuFactors::solve_in_place`]'s substitutions.
 const BLOCK: usize = 4;
+
+/// x_r -= c_k[r] x_k for k = 0..4 in that order, each x_r loaded and stored once (the
+/// columns as long as `x`; the loop over r vectorises).
+#[inline(always)]
+fn subtract_columns(x: &mut [f64], columns: [&[f64]; BLOCK], xs: [f64; BLOCK]) {
+    let n = x.len();
+    let [c0, c1, c2, c3] = columns.map(|c| &c[..n]);
+    for r in 0..n {
+        let mut v = x[r];
+        v -= c0[r] * xs[0];
+        v -= c1[r] * xs[1];
+        v -= c2[r] * xs[2];
+        v -= c3[r] * xs[3];
+        x[r] = v;
+    }
+}
 
 /// Iteration matrices by forward differences of the residual, for systems without analytic
 /// tangents: `mass` column j = (r(a + da e_j) - r) / da, and likewise `damping` (v) and
@@ -3057,13 +3057,14 @@ mod tests {
             let (mut blocked, mut column) = (b, b);
             lu.solve_in_place(&mut blocked);
             column_substitution(&lu, &mut column);
-            for i in 0..N {
-                assert_eq!(
-                    blocked[i].to_bits(),
-                    column[i].to_bits(),
-                    "N {N}, x[{i}], b {k}"
-                );
-            }
+            assert_same_bits(&blocked, &column, &format!("N {N}, b {k}"));
+        }
+    }
+
+    /// Every entry of `a` and `b` the same float to the bit (-0 and 0 differ).
+    fn assert_same_bits<const N: usize>(a: &Vector<N>, b: &Vector<N>, what: &str) {
+        for i in 0..N {
+            assert_eq!(a[i].to_bits(), b[i].to_bits(), "x[{i}], {what}");
         }
     }
 
@@ -3099,13 +3100,7 @@ mod tests {
             let (mut dispatched, mut baseline) = (b, b);
             lu.solve_in_place(&mut dispatched);
             with_level(Level::Baseline, || lu.solve_in_place(&mut baseline));
-            for i in 0..48 {
-                assert_eq!(
-                    dispatched[i].to_bits(),
-                    baseline[i].to_bits(),
-                    "x[{i}], b {k}"
-                );
-            }
+            assert_same_bits(&dispatched, &baseline, &format!("b {k}"));
         }
     }
 
