@@ -2336,6 +2336,23 @@ mod tests {
         poses
     }
 
+    /// Over `grid_poses` and both wheels: the patches with the range table's window and over
+    /// the whole reach (stride 1), asserted to be as many, then `check(pose, side, narrow, full)`.
+    fn narrow_and_full_scans(
+        c: &WheelRailContact,
+        mut check: impl FnMut(&WheelsetPose, Side, &Patches, &Patches),
+    ) {
+        let (mut narrow, mut full) = (Patches::default(), Patches::default());
+        for pose in grid_poses(c) {
+            for side in [Side::Left, Side::Right] {
+                c.patches_with(side, &pose, 0.0, 1, true, &mut narrow);
+                c.patches_with(side, &pose, 0.0, 1, false, &mut full);
+                assert_eq!(narrow.count, full.count, "{pose:?} {side:?}");
+                check(&pose, side, &narrow, &full);
+            }
+        }
+    }
+
     /// The dense grid of poses of `range_table_scan_finds_the_full_scan_patches`: shifts
     /// -14..14 mm every 0.35 mm (off the range table's 0.25-mm nodes), yaw -0.04..0.04, roll
     /// offsets from the rigid contact of -8..8 mrad, overlaps 5..250 um.
@@ -2362,6 +2379,15 @@ mod tests {
             }
         }
         poses
+    }
+
+    /// That a pose walk of the kept-window tests made enough calls (`calls`), half of them
+    /// or more loaded (`loaded` patches), for its bit-for-bit comparisons to mean something.
+    pub(super) fn assert_walk_loaded(calls: u64, loaded: usize) {
+        assert!(
+            calls > 10_000 && loaded > calls as usize / 2,
+            "{calls} {loaded}"
+        );
     }
 
     /// A random walk of the pose about `rest` over `rail_z0` (strips/window.rs's and
@@ -2480,24 +2506,18 @@ mod tests {
         // -14..14 mm every 0.35 mm (off the table's 0.25-mm nodes), yaw -0.04..0.04, roll
         // offsets from the rigid contact of -8..8 mrad, overlaps 5..250 um, both wheels.
         let c = standard();
-        let (mut narrow, mut full) = (Patches::default(), Patches::default());
         let (mut compared, mut two) = (0, 0);
-        for pose in grid_poses(&c) {
-            for side in [Side::Left, Side::Right] {
-                c.patches_with(side, &pose, 0.0, 1, true, &mut narrow);
-                c.patches_with(side, &pose, 0.0, 1, false, &mut full);
-                assert_eq!(narrow.count, full.count, "{pose:?} {side:?}");
-                for (a, b) in narrow.as_slice().iter().zip(full.as_slice()) {
-                    assert!(
-                        (a.penetration - b.penetration).abs() <= 1e-12
-                            && (a.wheel_y - b.wheel_y).abs() <= 1e-12,
-                        "{pose:?} {side:?} {a:?} {b:?}"
-                    );
-                }
-                compared += full.count;
-                two += usize::from(full.count >= 2);
+        narrow_and_full_scans(&c, |pose, side, narrow, full| {
+            for (a, b) in narrow.as_slice().iter().zip(full.as_slice()) {
+                assert!(
+                    (a.penetration - b.penetration).abs() <= 1e-12
+                        && (a.wheel_y - b.wheel_y).abs() <= 1e-12,
+                    "{pose:?} {side:?} {a:?} {b:?}"
+                );
             }
-        }
+            compared += full.count;
+            two += usize::from(full.count >= 2);
+        });
         println!("range table: {compared} patches compared, {two} wheels with 2+ patches");
         assert!(compared > 2000 && two > 30, "{compared} {two}");
     }
@@ -2592,28 +2612,21 @@ mod tests {
             },
         )
         .unwrap();
-        let (mut narrow, mut full) = (Patches::default(), Patches::default());
         let (mut compared, mut two, mut worst) = (0, 0, 0.0f64);
         for c in [standard(), at_140, worn] {
             let c = c.with_normal_model(NormalModel::Strips);
-            for pose in grid_poses(&c) {
-                for side in [Side::Left, Side::Right] {
-                    c.patches_with(side, &pose, 0.0, 1, true, &mut narrow);
-                    c.patches_with(side, &pose, 0.0, 1, false, &mut full);
-                    assert_eq!(narrow.count, full.count, "{pose:?} {side:?}");
-                    for (a, b) in narrow.as_slice().iter().zip(full.as_slice()) {
-                        let d =
-                            (a.hertz_force() - b.hertz_force()).abs() / b.hertz_force().max(1.0);
-                        worst = worst.max(d);
-                        assert!(
-                            d <= 1e-12 && (a.wheel_y - b.wheel_y).abs() <= 1e-12,
-                            "{pose:?} {side:?} {a:?} {b:?}"
-                        );
-                    }
-                    compared += full.count;
-                    two += usize::from(full.count >= 2);
+            narrow_and_full_scans(&c, |pose, side, narrow, full| {
+                for (a, b) in narrow.as_slice().iter().zip(full.as_slice()) {
+                    let d = (a.hertz_force() - b.hertz_force()).abs() / b.hertz_force().max(1.0);
+                    worst = worst.max(d);
+                    assert!(
+                        d <= 1e-12 && (a.wheel_y - b.wheel_y).abs() <= 1e-12,
+                        "{pose:?} {side:?} {a:?} {b:?}"
+                    );
                 }
-            }
+                compared += full.count;
+                two += usize::from(full.count >= 2);
+            });
         }
         println!("strip window: {compared} patches compared, {two} wheels with 2+ patches, worst relative force difference {worst:e}");
         assert!(compared > 4000 && two > 10, "{compared} {two}");

@@ -101,7 +101,8 @@ impl NodeSpread {
     /// part C, the rest's bound E less the rail's term, and the bound B on the envelope
     /// points' lateral motion, so that E = (that + S B) (1 + 1e-9) + `ROUND_OFF` (1 + S)
     /// for a test with slope bound S (strips/window.rs module docs); `None` where B reaches
-    /// beyond `NEAR_CELLS` rail intervals.
+    /// beyond `NEAR_CELLS` rail intervals, for a frame of the other side, or for a pose whose
+    /// floats are not moderate (the round-off allowance assumes them below a few metres).
     #[inline]
     pub(super) fn gap_change(
         &self,
@@ -110,6 +111,11 @@ impl NodeSpread {
         rail_z: f64,
     ) -> Option<[f64; 3]> {
         let o = &self.frame;
+        let comparable =
+            f.sign == o.sign && f.yw.abs() < 1.0 && f.z.abs() < 2.0 && rail_z.abs() < 1.0;
+        if !comparable {
+            return None;
+        }
         let (dyw, dsf, dcf) = (f.yw - o.yw, f.sf - o.sf, f.cf - o.cf);
         let (dsps, dcps, dtps) = (f.sps - o.sps, f.cps - o.cps, f.tps - o.tps);
         let dz = (f.z - o.z) - (rail_z - self.rail_z);

@@ -112,14 +112,7 @@ impl MinimaRecord {
         span: (usize, usize),
         cands: &mut [Candidate; MAX_CANDIDATES],
     ) -> Option<usize> {
-        let same = self.held
-            && self.span == span
-            && f.sign == self.spread.frame.sign
-            // (The round-off allowance assumes the pose's floats below a few metres.)
-            && f.yw.abs() < 1.0
-            && f.z.abs() < 2.0
-            && rail_z.abs() < 1.0;
-        if !same {
+        if !(self.held && self.span == span) {
             return None;
         }
         let change = self.spread.gap_change(c, f, rail_z)?;
@@ -289,7 +282,9 @@ impl WheelRailContact {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::contact::tests::{loaded_poses, standard, walk_poses, Noise};
+    use crate::model::contact::tests::{
+        assert_walk_loaded, loaded_poses, standard, walk_poses, Noise,
+    };
     use crate::model::contact::{StripWindow, SCAN_STRIDE};
 
     /// Debug prints each f64 so that it reads back to its bits (and tells -0 from 0).
@@ -362,10 +357,7 @@ mod tests {
             "held minima: {calls} calls, {kept_calls} kept ({:.1} %), {loaded} patches",
             100.0 * kept_calls as f64 / calls as f64
         );
-        assert!(
-            calls > 10_000 && loaded > calls as usize / 2,
-            "{calls} {loaded}"
-        );
+        assert_walk_loaded(calls, loaded);
         assert!(
             kept_calls > calls / 4 && calls - kept_calls > calls / 10,
             "{kept_calls} of {calls}"

@@ -525,14 +525,7 @@ impl WalkRecord {
         rail_z: f64,
     ) -> Option<[f64; 3]> {
         let (f, reach_lo, last, lo, hi) = span;
-        let same = self.held
-            && self.span == [*reach_lo, *last, *lo, *hi]
-            && f.sign == self.spread.frame.sign
-            // (The round-off allowance assumes the pose's floats below a few metres.)
-            && f.yw.abs() < 1.0
-            && f.z.abs() < 2.0
-            && rail_z.abs() < 1.0;
-        if !same {
+        if !(self.held && self.span == [*reach_lo, *last, *lo, *hi]) {
             return None;
         }
         let change = self.spread.gap_change(c, f, rail_z)?;
@@ -645,7 +638,9 @@ impl WheelRailContact {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::contact::tests::{loaded_poses, standard, walk_poses, Noise};
+    use crate::model::contact::tests::{
+        assert_walk_loaded, loaded_poses, standard, walk_poses, Noise,
+    };
     use crate::model::contact::NormalModel;
 
     /// Debug prints each f64 so that it reads back to its bits (and tells -0 from 0).
@@ -698,10 +693,7 @@ mod tests {
             "kept window: {calls} calls, {kept_calls} kept ({:.1} %; {rechecked} with near tests recomputed), {walks} full walks, {loaded} patches",
             100.0 * kept_calls as f64 / calls as f64
         );
-        assert!(
-            calls > 10_000 && loaded > calls as usize / 2,
-            "{calls} {loaded}"
-        );
+        assert_walk_loaded(calls, loaded);
         assert!(
             kept_calls > calls / 4 && rechecked > calls / 50 && walks > calls / 10,
             "{kept_calls} {rechecked} {walks}"
