@@ -14,12 +14,18 @@
 //! number of contact patches, contact angle of the largest patch, wheelset y and yaw: to look at
 //! a Q/P spike step by step.
 //!
-//! Runs i with i % workers == worker are done by this process (so two processes share two
-//! cores); each run covers max(200 m, 4 s) of track, as the brief asks. Lines go to stdout,
-//! flushed after every run; `docs/study/plot.py` reads the collected CSV.
+//! With `<worker>` = `all` this process does every run on `<workers>` threads, each taking the
+//! next run of the longest-first list when it finishes one, so that the threads finish within
+//! about one short run of each other (a fixed split left one of two workers 36 % longer than
+//! the other, session 14); lines come in the order the runs finish. With a number, runs i with
+//! i % workers == worker are done by this process (several processes share the cores). Each
+//! run covers max(200 m, 4 s) of track, as the brief asks. Lines go to stdout, flushed after
+//! every run; `docs/study/plot.py` reads the collected CSV in any order.
 
+use std::collections::VecDeque;
 use std::io::Write;
 use std::path::PathBuf;
+use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
 
 use railwagon::model::contact::Patches;
@@ -45,7 +51,11 @@ fn main() {
         trace(&args[2..]);
         return;
     }
-    let worker: usize = args.get(1).and_then(|s| s.parse().ok()).unwrap_or(0);
+    // None: every run, on `workers` threads sharing one queue.
+    let worker: Option<usize> = match args.get(1).map(String::as_str) {
+        Some("all") => None,
+        other => Some(other.and_then(|s| s.parse().ok()).unwrap_or(0)),
+    };
     let workers: usize = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(1).max(1);
     let seed: i32 = args.get(3).and_then(|s| s.parse().ok()).unwrap_or(1);
     let speeds: Vec<f64> = args
@@ -74,7 +84,7 @@ fn main() {
         }
     }
     runs.sort_by(|a, b| a.0.partial_cmp(&b.0).unwrap_or(std::cmp::Ordering::Equal));
-    if worker == 0 {
+    if worker.is_none_or(|w| w == 0) {
         let mut head = String::from(
             "speed,grade,irregularity,seed,t_end,wall_s,derailed,max_unloading,t_max_unloading,\
              max_qp,t_max_qp,wheel_max_qp,qp_held_1ms,qp_held_5ms,normal_at_max_qp,\
@@ -85,10 +95,7 @@ fn main() {
         }
         println!("{head}");
     }
-    for (i, &(speed, grade, irregularity)) in runs.iter().enumerate() {
-        if i % workers != worker {
-            continue;
-        }
+    let one = |&(speed, grade, irregularity): &(f64, i32, i32)| {
         let line = run(
             speed,
             grade,
@@ -99,8 +106,31 @@ fn main() {
             spectrum_unit,
             &resources,
         );
-        println!("{line}");
-        let _ = std::io::stdout().flush();
+        // One line per lock of stdout: the threads' lines never interleave.
+        let mut out = std::io::stdout().lock();
+        let _ = writeln!(out, "{line}");
+        let _ = out.flush();
+    };
+    match worker {
+        Some(worker) => runs
+            .iter()
+            .enumerate()
+            .filter(|(i, _)| i % workers == worker)
+            .for_each(|(_, r)| one(r)),
+        None => {
+            let next = AtomicUsize::new(0);
+            std::thread::scope(|scope| {
+                for _ in 0..workers {
+                    scope.spawn(|| loop {
+                        let i = next.fetch_add(1, Ordering::Relaxed);
+                        match runs.get(i) {
+                            Some(r) => one(r),
+                            None => break,
+                        }
+                    });
+                }
+            });
+        }
     }
 }
 
@@ -146,7 +176,8 @@ fn run(
     // min over a trailing window): a 1 ms spike raises max Q/P but not these.
     let w1 = (1e-3 / h).round().max(1.0) as usize;
     let w5 = (5e-3 / h).round().max(1.0) as usize;
-    let mut history = vec![[0.0f64; 8]; w5];
+    let mut trailing_1ms: [TrailingMin; 8] = std::array::from_fn(|_| TrailingMin::new(w1));
+    let mut trailing_5ms: [TrailingMin; 8] = std::array::from_fn(|_| TrailingMin::new(w5));
     let mut held_1ms = f64::NEG_INFINITY;
     let mut held_5ms = f64::NEG_INFINITY;
     let mut derailed = false;
@@ -164,10 +195,14 @@ fn run(
             }
         }
         let o = sim.outputs();
-        let mut row = [0.0f64; 8];
-        for (w, value) in row.iter_mut().enumerate() {
+        for w in 0..8 {
             let wheel = &o.wheel[w / 2][w % 2];
-            *value = wheel.qp;
+            if let Some(m) = trailing_1ms[w].push(k, wheel.qp) {
+                held_1ms = held_1ms.max(m);
+            }
+            if let Some(m) = trailing_5ms[w].push(k, wheel.qp) {
+                held_5ms = held_5ms.max(m);
+            }
             if wheel.qp > max_qp {
                 max_qp = wheel.qp;
                 t_max_qp = sim.time();
@@ -177,19 +212,6 @@ fn run(
             if wheel.unloading > max_unloading {
                 max_unloading = wheel.unloading;
                 t_max_unloading = sim.time();
-            }
-        }
-        history[k % w5] = row;
-        for w in 0..8 {
-            if k + 1 >= w1 {
-                let m = (0..w1)
-                    .map(|j| history[(k + w5 - j) % w5][w])
-                    .fold(f64::INFINITY, f64::min);
-                held_1ms = held_1ms.max(m);
-            }
-            if k + 1 >= w5 {
-                let m = history.iter().map(|r| r[w]).fold(f64::INFINITY, f64::min);
-                held_5ms = held_5ms.max(m);
             }
         }
     }
@@ -222,6 +244,43 @@ fn run(
         eprintln!("run {speed} m/s grade {grade} irregularity {irregularity}: {error}");
     }
     line
+}
+
+/// The minimum of the last `window` values pushed (steps k - window + 1 ..= k), in O(1) per
+/// step (ascending minima in a queue; the scan over the whole window it replaces cost up to
+/// 60 comparisons per wheel and step). NaN values are left out, as `f64::min` leaves them out.
+struct TrailingMin {
+    window: usize,
+    /// (step, value), values ascending from the front: the front is the window's minimum.
+    minima: VecDeque<(usize, f64)>,
+}
+
+impl TrailingMin {
+    fn new(window: usize) -> TrailingMin {
+        TrailingMin {
+            window,
+            minima: VecDeque::with_capacity(window + 1),
+        }
+    }
+
+    /// Adds step k's value; the window's minimum once it holds `window` steps (infinity if
+    /// all its values were NaN), else None.
+    fn push(&mut self, k: usize, value: f64) -> Option<f64> {
+        if !value.is_nan() {
+            while self.minima.back().is_some_and(|&(_, v)| v >= value) {
+                self.minima.pop_back();
+            }
+            self.minima.push_back((k, value));
+        }
+        while self
+            .minima
+            .front()
+            .is_some_and(|&(j, _)| j + self.window <= k)
+        {
+            self.minima.pop_front();
+        }
+        (k + 1 >= self.window).then(|| self.minima.front().map_or(f64::INFINITY, |&(_, v)| v))
+    }
 }
 
 /// Step-by-step record of one wheel over a time window (see the module doc).
