@@ -101,8 +101,16 @@ impl NodeSpread {
     /// part C, the rest's bound E less the rail's term, and the bound B on the envelope
     /// points' lateral motion, so that E = (that + S B) (1 + 1e-9) + `ROUND_OFF` (1 + S)
     /// for a test with slope bound S (strips/window.rs module docs); `None` where B reaches
-    /// beyond `NEAR_CELLS` rail intervals, for a frame of the other side, or for a pose whose
-    /// floats are not moderate (the round-off allowance assumes them below a few metres).
+    /// beyond `NEAR_CELLS` rail intervals. Only for a frame that is [`Self::comparable`].
+    /// Whether frame `f` over `rail_z` may be compared with the held one at all: the same side,
+    /// and floats that are moderate (the round-off allowance assumes them below a few metres).
+    /// (Tested by the callers before [`Self::gap_change`], not inside it: inside, the strip
+    /// window's code grew by 5.2 k instructions per bench step, +3.1 %, session 14.)
+    #[inline(always)]
+    pub(super) fn comparable(&self, f: &Frame, rail_z: f64) -> bool {
+        f.sign == self.frame.sign && f.yw.abs() < 1.0 && f.z.abs() < 2.0 && rail_z.abs() < 1.0
+    }
+
     #[inline]
     pub(super) fn gap_change(
         &self,
@@ -111,11 +119,6 @@ impl NodeSpread {
         rail_z: f64,
     ) -> Option<[f64; 3]> {
         let o = &self.frame;
-        let comparable =
-            f.sign == o.sign && f.yw.abs() < 1.0 && f.z.abs() < 2.0 && rail_z.abs() < 1.0;
-        if !comparable {
-            return None;
-        }
         let (dyw, dsf, dcf) = (f.yw - o.yw, f.sf - o.sf, f.cf - o.cf);
         let (dsps, dcps, dtps) = (f.sps - o.sps, f.cps - o.cps, f.tps - o.tps);
         let dz = (f.z - o.z) - (rail_z - self.rail_z);

@@ -112,7 +112,7 @@ impl MinimaRecord {
         span: (usize, usize),
         cands: &mut [Candidate; MAX_CANDIDATES],
     ) -> Option<usize> {
-        if !(self.held && self.span == span) {
+        if !(self.held && self.span == span && self.spread.comparable(f, rail_z)) {
             return None;
         }
         let change = self.spread.gap_change(c, f, rail_z)?;

@@ -525,7 +525,10 @@ impl WalkRecord {
         rail_z: f64,
     ) -> Option<[f64; 3]> {
         let (f, reach_lo, last, lo, hi) = span;
-        if !(self.held && self.span == [*reach_lo, *last, *lo, *hi]) {
+        if !(self.held
+            && self.span == [*reach_lo, *last, *lo, *hi]
+            && self.spread.comparable(f, rail_z))
+        {
             return None;
         }
         let change = self.spread.gap_change(c, f, rail_z)?;
