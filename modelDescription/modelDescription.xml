@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Generated from src/fmi2/variables.rs by fmu-pack (see README: regenerate modelDescription) -->
-<fmiModelDescription fmiVersion="2.0" modelName="RailWagon" guid="{9e43419f-0935-e52c-96d2-9ecd6b08a25d}" description="Nonlinear 3-D 48-DOF railway wagon on a track with random vertical rail irregularities (Durali and Jalili)" version="0.1.0" generationTool="railwagon fmu-pack" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RailWagon" guid="{d47baacd-a28b-940b-53c0-4d4779f66018}" description="Nonlinear 3-D 48-DOF railway wagon on a track with random vertical rail irregularities (Durali and Jalili)" version="0.1.0" generationTool="railwagon fmu-pack" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RailWagon" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m/s">
@@ -155,8 +155,8 @@
       <Integer min="1" max="3" start="3"/>
     </ScalarVariable>
     <!-- index 15 -->
-    <ScalarVariable name="normal_contact" valueReference="14" description="Normal contact model: 1 = Hertz at the deepest point (eq. 6, the paper&apos;s), 2 = semi-Hertzian patch from the real gap (conformal or worn profiles, about 5x slower), 3 = strips, continuous in the wheel&apos;s position by construction (default)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="1" max="3" start="3"/>
+    <ScalarVariable name="normal_contact" valueReference="14" description="Normal contact model: 1 = Hertz at the deepest point (eq. 6, the paper&apos;s), 2 = semi-Hertzian patch from the real gap (conformal or worn profiles, about 5x slower), 3 = strips, continuous in the wheel&apos;s position by construction (default), 4 = strips as 3 with one 0.5-mm strip per tread interval instead of two (about 18 % less CPU per step; the verdicts and first trip times of 3, maxima within 0.3 % but the max Q/P of a lifting wheel on similar rails, which no strip width resolves)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="4" start="3"/>
     </ScalarVariable>
     <!-- index 16 -->
     <ScalarVariable name="rail_lateral_stiffness" valueReference="15" description="Lateral stiffness of the rail head under each wheel, N/m, a massless spring in series with the contact: 0 = rigid rail (the paper&apos;s, default), else 1e6..1e10 (ballasted track about 3e7)" causality="parameter" variability="fixed" initial="exact">

@@ -30,7 +30,7 @@ use std::path::PathBuf;
 use railwagon::model::simulation::{
     Parameters, Simulation, StepOutcome, CREEP_FASTSIM, CREEP_FASTSIM_TABLE, NEWTON_BOUNDED,
     NEWTON_BOUNDED_LOAD, NEWTON_FAST, NEWTON_RAIL_HEADS, NEWTON_REFERENCE, NEWTON_SWITCHING,
-    NORMAL_HERTZ,
+    NORMAL_HERTZ, NORMAL_STRIPS_WIDE_TREAD,
 };
 
 fn resources() -> PathBuf {
@@ -501,6 +501,109 @@ fn switching_damping_newton_against_the_reference_over_every_grade() {
         &[40.0, 70.0, 100.0],
         false,
     );
+}
+
+/// The strips with one 0.5-mm strip per tread interval (`normal_contact` 4) on `rail`.
+const fn wide_tread(rail_lateral_stiffness: f64) -> Model {
+    Model {
+        rail_lateral_stiffness,
+        normal_contact: Some(NORMAL_STRIPS_WIDE_TREAD),
+    }
+}
+
+/// The table of `normal_contact` 4 with the default iteration against the reference (the
+/// default strips, two per tread interval, and the reference iteration) on the same rail, over
+/// the cases (grades 1 and 4, similar and dissimilar, 40 and 100 m/s, 200 m), with the
+/// rule of [`newton_table_against_the_reference`] but one: on similar rails max Q/P and max sum
+/// Q/P are printed, not asserted. There they are the ratio of a lifting wheel (dP/P0 = 1 in
+/// every such case), whose vanishing patch the strips do not resolve at any width: the
+/// reference's own values move by up to 30 % when its tread strips are cut finer (0.17 and
+/// 0.10 mm instead of 0.25; docs/performance.md, session 14) while every other maximum of it
+/// stays within 0.03 %. On the flexible rail one first trip time moves (measured: British by
+/// unloading at 40 m/s, grade 4, dissimilar, 1.2688 s in the reference, 1.7433 s here, where
+/// the reference with finer strips keeps 1.2688 s: a dP/P0 peak at the 0.6 limit that the
+/// wide strips leave just below it, max dP/P0 0.7919 against 0.7918), so there at most one
+/// first trip time may differ; whether each criterion trips may not, anywhere.
+fn wide_tread_table(rail_lateral_stiffness: f64) {
+    let (wide, fine) = (
+        wide_tread(rail_lateral_stiffness),
+        Model {
+            rail_lateral_stiffness,
+            normal_contact: None,
+        },
+    );
+    let mut failures = Vec::new();
+    let (mut unresolved, mut moved) = (Vec::new(), Vec::new());
+    let flexible = rail_lateral_stiffness > 0.0;
+    for grade in [1, 4] {
+        for irregularity in [1, 2] {
+            for speed in [40.0, 100.0] {
+                let run = |model, mode, mu| {
+                    run_newton_on(model, mode, speed, grade, irregularity, 200.0, mu)
+                };
+                let compare = |summary: &Summary, against: &Summary| {
+                    compare_summaries(summary, against, speed, grade, irregularity, 200.0)
+                };
+                let reference = run(fine, NEWTON_REFERENCE, 0.5);
+                let found = compare(&run(wide, NEWTON_RAIL_HEADS, 0.5), &reference);
+                let perturbed = run(fine, NEWTON_REFERENCE, 0.5 * (1.0 + 4.0 * f64::EPSILON));
+                let noise = compare(&perturbed, &reference);
+                // Chaotic at round-off (the reference's maxima move beyond 1 % with mu in its
+                // last bits): its verdicts alone, as in the other tables.
+                let chaotic = !maxima_failures(&noise).is_empty();
+                for f in found {
+                    let verdict = !verdict_failures(vec![f.clone()]).is_empty();
+                    let lift_ratio = irregularity == 1
+                        && (f.contains(" max Q/P ") || f.contains(" max sum Q/P "));
+                    // On the flexible rail a first trip time may move (the one measured: module
+                    // docs of `wide_tread_table`); that a criterion trips or not may not.
+                    let moved_trip = flexible && f.contains(" first tripped ");
+                    if moved_trip {
+                        moved.push(f);
+                    } else if verdict || !(chaotic || lift_ratio) {
+                        failures.push(f);
+                    } else {
+                        unresolved.push(f);
+                    }
+                }
+            }
+        }
+    }
+    for u in &unresolved {
+        println!("not asserted: {u}");
+    }
+    for m in &moved {
+        println!("moved: {m}");
+    }
+    assert!(failures.is_empty(), "{failures:#?}");
+    // The one first trip time known to move (measured, session 14): at most that one.
+    assert!(moved.len() <= 1, "{moved:#?}");
+}
+
+#[test]
+fn wide_tread_strips_keep_maxima_and_verdicts_on_a_short_run() {
+    // `normal_contact` 4 with the default iteration against the reference (the default strips,
+    // the reference iteration) on the benchmark's case, 100 m: maxima within 1 % and the same
+    // verdicts and first trip times (measured over 200 m: within 0.22 %).
+    header_for("reference (strips, newton_mode 2) / normal_contact 4, newton_mode 7");
+    let fast = run_newton_on(wide_tread(0.0), NEWTON_RAIL_HEADS, 40.0, 4, 2, 100.0, 0.5);
+    let reference = run_newton_on(RIGID, NEWTON_REFERENCE, 40.0, 4, 2, 100.0, 0.5);
+    let failures = compare_summaries(&fast, &reference, 40.0, 4, 2, 100.0);
+    assert!(failures.is_empty(), "{failures:#?}");
+}
+
+#[test]
+#[ignore = "24 runs of 200 m, about two minutes; scripts/accuracy-table"]
+fn wide_tread_strips_against_the_reference_over_the_study_cases() {
+    header_for("reference (strips, newton_mode 2) / normal_contact 4, newton_mode 7");
+    wide_tread_table(0.0);
+}
+
+#[test]
+#[ignore = "24 runs of 200 m on the flexible rail, a few minutes; scripts/accuracy-table"]
+fn wide_tread_strips_on_the_flexible_rail_over_the_study_cases() {
+    header_for("reference (strips, newton_mode 2) / normal_contact 4, newton_mode 7, 3e7 N/m");
+    wide_tread_table(3.0e7);
 }
 
 /// The flexible rail of docs/wagon.md (a UIC60 rail on its fastenings, 3e7 N/m per wheel),

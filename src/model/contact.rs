@@ -45,6 +45,7 @@ mod minima_window;
 mod strips;
 
 pub use strips::window::StripWindow;
+pub use strips::StripCut;
 
 /// Everything fixed about a wheel on its rail (Table 3 of the paper unless noted).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -1013,7 +1014,13 @@ impl WheelRailContact {
         };
         c.lanes = batch::Lanes::new(&c.wheel, &c.rail, c.tape_offset);
         c.range = c.build_range_table();
-        c.strips = strips::StripTable::new(&c.wheel, c.tape_offset, &c.hertz, c.e_star);
+        c.strips = strips::StripTable::new(
+            &c.wheel,
+            c.tape_offset,
+            &c.hertz,
+            c.e_star,
+            StripCut::default(),
+        );
         Ok(c)
     }
 
@@ -1096,6 +1103,25 @@ impl WheelRailContact {
     pub fn with_refine(mut self, refine: Refine) -> Self {
         self.refine = refine;
         self
+    }
+
+    /// The same contact with the wheel cut into strips by `cut` (`NormalModel::Strips`).
+    pub fn with_strip_cut(mut self, cut: StripCut) -> Self {
+        if cut != self.strips.cut() {
+            self.strips = strips::StripTable::new(
+                &self.wheel,
+                self.tape_offset,
+                &self.hertz,
+                self.e_star,
+                cut,
+            );
+        }
+        self
+    }
+
+    /// How the wheel is cut into strips.
+    pub fn strip_cut(&self) -> StripCut {
+        self.strips.cut()
     }
 
     /// How the normal problem is solved.

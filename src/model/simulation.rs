@@ -18,7 +18,9 @@ use std::sync::Arc;
 use crate::model::alignment::{cant_deficiency, Alignment, CurveDesign};
 use crate::model::assess::{AssessInput, Assessment, AssessmentSettings, WheelInput};
 use crate::model::bodies::{PITCH, ROLL, X, Y, YAW, Z};
-use crate::model::contact::{ContactGeometry, NormalModel, Refine, WheelRailContact, WheelsetPose};
+use crate::model::contact::{
+    ContactGeometry, NormalModel, Refine, StripCut, WheelRailContact, WheelsetPose,
+};
 use crate::model::creep::{CreepModel, CreepSolver};
 use crate::model::input_files::InputFiles;
 use crate::model::inputs::{
@@ -89,6 +91,10 @@ pub const NORMAL_HERTZ: i32 = 1;
 pub const NORMAL_SEMI_HERTZIAN: i32 = 2;
 /// `normal_contact` value of the strip-wise contact, continuous in the pose (`strips.rs`).
 pub const NORMAL_STRIPS: i32 = 3;
+/// `normal_contact` value of the strip-wise contact with one 0.5-mm strip per tread interval
+/// instead of two (`StripCut::Interval`): 18 % fewer instructions per step, the verdicts and
+/// first trip times of 3 (issue 14, session 14; docs/performance.md).
+pub const NORMAL_STRIPS_WIDE_TREAD: i32 = 4;
 /// `newton_mode` value of the fast step (the default of issue 14's session 5): the quadratic
 /// predictor and the reference convergence test (newmark.rs module docs, docs/performance.md).
 pub const NEWTON_FAST: i32 = 1;
@@ -359,11 +365,11 @@ impl Parameters {
                 "0 <= fade_in_length <= 1000 m",
             );
         }
-        if !(NORMAL_HERTZ..=NORMAL_STRIPS).contains(&self.normal_contact) {
+        if !(NORMAL_HERTZ..=NORMAL_STRIPS_WIDE_TREAD).contains(&self.normal_contact) {
             return out(
                 "normal_contact",
                 f64::from(self.normal_contact),
-                "1 (Hertz, eq. 6), 2 (semi-Hertzian) or 3 (strips)",
+                "1 (Hertz, eq. 6), 2 (semi-Hertzian), 3 (strips) or 4 (strips, wide on the tread)",
             );
         }
         let k_r = self.rail_lateral_stiffness;
@@ -1835,6 +1841,7 @@ fn contact_tables(
         geometry: ContactGeometry,
         normal_model: NormalModel,
         refine: Refine,
+        strip_cut: StripCut,
         contact: Arc<WheelRailContact>,
         flange_angle: f64,
     }
@@ -1849,7 +1856,7 @@ fn contact_tables(
     };
     let normal_model = match parameters.normal_contact {
         NORMAL_SEMI_HERTZIAN => NormalModel::SemiHertzian,
-        NORMAL_STRIPS => NormalModel::Strips,
+        NORMAL_STRIPS | NORMAL_STRIPS_WIDE_TREAD => NormalModel::Strips,
         _ => NormalModel::Hertz,
     };
     // The reference step keeps the reference refinement of the contact search (issue 14).
@@ -1857,6 +1864,11 @@ fn contact_tables(
         Refine::Bracketed
     } else {
         Refine::FromVertex
+    };
+    let strip_cut = if parameters.normal_contact == NORMAL_STRIPS_WIDE_TREAD {
+        StripCut::Interval
+    } else {
+        StripCut::Arc
     };
     let wheel_path = resolve_resource(resources, &parameters.wheel_profile);
     let rail_path = resolve_resource(resources, &parameters.rail_profile);
@@ -1876,6 +1888,7 @@ fn contact_tables(
                 && e.geometry == *geometry
                 && e.normal_model == normal_model
                 && e.refine == refine
+                && e.strip_cut == strip_cut
         }) {
             return Ok((Arc::clone(&e.contact), e.flange_angle));
         }
@@ -1886,7 +1899,8 @@ fn contact_tables(
         WheelRailContact::new(&wheel, &rail, geometry)
             .map_err(|e| setup("wheel_profile / rail_profile")(&e))?
             .with_normal_model(normal_model)
-            .with_refine(refine),
+            .with_refine(refine)
+            .with_strip_cut(strip_cut),
     );
     let flange_angle = wheel.max_flange_angle();
     if let Some((wheel, rail)) = bytes {
@@ -1900,6 +1914,7 @@ fn contact_tables(
             geometry: *geometry,
             normal_model,
             refine,
+            strip_cut,
             contact: Arc::clone(&contact),
             flange_angle,
         });
@@ -1962,7 +1977,7 @@ pub(crate) mod tests {
         // Ranges from the issue: speed > 0, grade 0..=6, rail_irregularity 1..=2, mu in [0, 1].
         type Spoil = fn(&mut Parameters);
         let cases: [(Spoil, &str); 9] = [
-            (|p| p.normal_contact = 4, "normal_contact"),
+            (|p| p.normal_contact = 5, "normal_contact"),
             (|p| p.speed = 0.0, "speed"),
             (|p| p.speed = 0.5 * SPEED_MIN, "speed"),
             (|p| p.speed = f64::NAN, "speed"),

@@ -3,8 +3,10 @@
 //!
 //! # Method
 //! The wheel profile is cut into strips at fixed profile coordinates s (each 0.5-mm interval
-//! of the wheel table into 1..16 strips of at most 0.5 mm of arc, a number set by the
-//! profile alone: one on the tread, three on the 70-degree flange). Each strip, at its midpoint, has the rigid interpenetration along its
+//! of the wheel table into 1..16 strips, a number set by the profile alone, [`StripCut`]:
+//! at most 0.5 mm of arc each by default, which puts two on the tread (its 1:20 slope makes
+//! an interval's arc 0.125 % longer than 0.5 mm) and three on the 70-degree flange; one on
+//! the tread with `StripCut::Interval`, `normal_contact` = 4). Each strip, at its midpoint, has the rigid interpenetration along its
 //! own normal h = max(0, -g cos(gamma)) (g the vertical gap, gamma the contact angle) and
 //! carries a line load per unit length of the profile arc
 //!
@@ -47,6 +49,30 @@ pub(super) mod window;
 
 /// Largest strip length along the wheel profile's arc, m.
 const STRIP_ARC: f64 = 0.5e-3;
+
+/// How far an interval's arc may exceed [`STRIP_ARC`] before [`StripCut::Interval`] cuts it
+/// in more strips: 2 %, a profile slope of 0.2 (11 degrees; the 1:20 tread's arc is 0.125 %
+/// over, its flange root's 40 % and more).
+const STRIP_ARC_SLACK: f64 = 0.02;
+
+/// How the wheel's 0.5-mm intervals are cut into strips.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum StripCut {
+    /// Strips of at most [`STRIP_ARC`] of arc: two per interval on the tread (0.25 mm; one
+    /// where an interval is exactly flat), three on the flange (`normal_contact` = 3, the
+    /// default since issue 11).
+    #[default]
+    Arc,
+    /// As `Arc` but an interval whose arc is within 2 % of [`STRIP_ARC`] in one strip: one
+    /// 0.5-mm strip per interval on the tread, the flange as `Arc` (`normal_contact` = 4, issue
+    /// 14: half the tread strips, 35 -> 18 loaded per tread patch, 18 % fewer instructions per
+    /// step; the accuracy table in docs/performance.md). The midpoint rule's error on a Hertz patch of lateral
+    /// semi-axis b cut into strips of width w is a ripple with the patch edges' position
+    /// between strip midpoints, of mean zero and amplitude up to 3 w^2 / (8 b^2) of the
+    /// load at a given penetration: 0.4 % at b = 4 mm (0.1 % with `Arc`); a wheel's load is
+    /// set by the dynamics, so its penetration takes it up (docs/performance.md, session 14).
+    Interval,
+}
 
 /// Most strips per 0.5-mm wheel interval (the 70-degree flange has 1.46 mm of arc there).
 const MAX_STRIPS: usize = 16;
@@ -100,6 +126,8 @@ impl Run {
 /// evaluated lane by lane (`contact/batch.rs`).
 #[derive(Debug, Clone, Default)]
 pub(super) struct StripTable {
+    /// How the intervals were cut.
+    cut: StripCut,
     start: Vec<u32>,
     /// Profile coordinate of the midpoint, m.
     s: Vec<f64>,
@@ -128,18 +156,20 @@ const LINE_OCTAVES: i64 = 20;
 const LINE_NODE_BITS: u32 = 8;
 
 impl StripTable {
-    /// Cuts every interval between two contactable samples into 2..`MAX_STRIPS` strips of at
-    /// most `STRIP_ARC` of arc (the same cut for every pose).
+    /// Cuts every interval between two contactable samples into 1..`MAX_STRIPS` strips as
+    /// `cut` says (the same cut for every pose).
     pub(super) fn new(
         w: &WheelTable,
         tape_offset: f64,
         hertz: &HertzTable,
         e_star: f64,
+        cut: StripCut,
     ) -> StripTable {
         let n = w.radius.len();
         let per_octave = 1usize << LINE_NODE_BITS;
         let nodes = 2 * LINE_OCTAVES as usize * per_octave + 1;
         let mut t = StripTable {
+            cut,
             start: Vec::with_capacity(n),
             ..StripTable::default()
         };
@@ -165,7 +195,11 @@ impl StripTable {
             }
             let s0 = w.s0 + i as f64 * w.ds;
             let arc = w.ds * (1.0 + w.radius_slope[i].powi(2)).sqrt();
-            let m = ((arc / STRIP_ARC).ceil() as usize).clamp(1, MAX_STRIPS);
+            let m = if cut == StripCut::Interval && arc <= STRIP_ARC * (1.0 + STRIP_ARC_SLACK) {
+                1
+            } else {
+                ((arc / STRIP_ARC).ceil() as usize).clamp(1, MAX_STRIPS)
+            };
             let ds = w.ds / m as f64;
             for q in 0..m {
                 let s = s0 + (q as f64 + 0.5) * ds;
@@ -222,6 +256,11 @@ impl StripTable {
         let f = ((mantissa & ((1u64 << low) - 1)) as i64) as f64 * (1.0 / (1u64 << low) as f64);
         let [c0, dc] = self.coef[k];
         c0 + f * dc
+    }
+
+    /// How the intervals were cut.
+    pub(super) fn cut(&self) -> StripCut {
+        self.cut
     }
 
     /// The strip index range of wheel interval `i`.
@@ -1196,6 +1235,104 @@ mod tests {
             }
         }
         assert!(compared > 1000, "{compared}");
+    }
+
+    #[test]
+    fn the_interval_cut_has_one_strip_per_tread_interval() {
+        // `StripCut::Interval` against `StripCut::Arc` on S1002: one strip instead of two on
+        // every interval whose profile slope is below 0.2 (the arc within 2 % of 0.5 mm), the
+        // same cut elsewhere (the flange, its root), and the whole cut's strips cover each
+        // interval exactly (their lengths along s sum to the interval's).
+        let arc = standard_strips(StripCut::Arc);
+        let interval = standard_strips(StripCut::Interval);
+        let w = &arc.wheel;
+        let arc_length = |i: usize| w.ds * (1.0 + w.radius_slope[i].powi(2)).sqrt();
+        let (mut tread, mut other) = (0, 0);
+        for i in 0..w.radius.len() - 1 {
+            let (a0, a1) = arc.strips.of(i);
+            let (b0, b1) = interval.strips.of(i);
+            if a1 == a0 {
+                assert_eq!(b1, b0, "interval {i}: not contactable in both");
+                continue;
+            }
+            let slope = w.radius_slope[i].abs();
+            if slope < 0.19 {
+                // (`Arc` cuts in two wherever the arc exceeds 0.5 mm by a rounding: slopes
+                // above 1e-8; an exactly flat interval stays one strip.)
+                let expected = if arc_length(i) > STRIP_ARC { 2 } else { 1 };
+                assert_eq!(
+                    (a1 - a0, b1 - b0),
+                    (expected, 1),
+                    "tread interval {i}, slope {slope}"
+                );
+                tread += usize::from(expected == 2);
+            } else if slope > 0.21 {
+                assert_eq!(a1 - a0, b1 - b0, "interval {i}, slope {slope}");
+                other += 1;
+            }
+            for t in [&arc.strips, &interval.strips] {
+                let (j0, j1) = t.of(i);
+                let length: f64 = t.ds[j0..j1].iter().sum();
+                assert!((length - w.ds).abs() < 1e-15, "interval {i}: {length}");
+            }
+        }
+        assert!(tread > 100 && other > 10, "{tread} {other}");
+    }
+
+    #[test]
+    fn the_interval_cut_carries_the_arc_cuts_load_within_the_midpoint_ripple() {
+        // Over the loaded poses of the window tests (tread, flange root and flange contact,
+        // 20-90 um deep, yawed and rolled, 1 kN .. 1 MN): each wheel's total normal force with one strip per
+        // tread interval (w = 0.5 mm) against two (0.25 mm). The midpoint rule on a Hertz
+        // patch of lateral semi-axis b, h = delta (1 - (y / b)^2), clipped at the edges, is off
+        // by a ripple of mean zero and amplitude up to 3 w^2 / (8 b^2) of the exact load
+        // (1.56 % at b = 4 mm, w = 1 mm; 0.39 % at w = 0.5 mm, computed over the edges'
+        // positions): so the two cuts differ by at most the sum of their bounds,
+        // 3 (0.5^2 + 0.25^2) mm^2 / (8 b^2), with b the patch's own semi-axis.
+        let arc = standard_strips(StripCut::Arc);
+        let interval = standard_strips(StripCut::Interval);
+        let (mut fine, mut coarse) = (Patches::default(), Patches::default());
+        let (mut compared, mut worst) = (0, 0.0f64);
+        for (side, pose, rail_z) in crate::model::contact::tests::loaded_poses(&arc) {
+            arc.patches(side, &pose, rail_z, &mut fine);
+            interval.patches(side, &pose, rail_z, &mut coarse);
+            let total = |p: &Patches| p.as_slice().iter().map(|q| q.hertz_force()).sum::<f64>();
+            let (f_fine, f_coarse) = (total(&fine), total(&coarse));
+            // Wheel forces the wagon meets (P0 = 33 kN, peaks to ~0.5 MN); the deepest poses
+            // in the conformal tread give 3-6 MN over patches 24 mm wide, whose gap is not
+            // the parabola of the bound (their difference, to 0.11 %, is above it).
+            if !(1e3..1e6).contains(&f_fine) {
+                continue;
+            }
+            let b = fine
+                .as_slice()
+                .iter()
+                .map(|q| q.semi_axis_b.min(q.semi_axis_a))
+                .fold(f64::INFINITY, f64::min);
+            let bound = 3.0 * (0.5e-3f64.powi(2) + 0.25e-3f64.powi(2)) / (8.0 * b * b);
+            let relative = (f_coarse - f_fine).abs() / f_fine;
+            assert!(
+                relative <= bound,
+                "{side:?} {pose:?}: {f_coarse} N against {f_fine} N ({relative:.2e} > {bound:.2e}, b = {b:.2e} m)"
+            );
+            worst = worst.max(relative / bound);
+            compared += 1;
+        }
+        println!("interval cut: {compared} wheels, largest difference {worst:.3} of the bound");
+        // (Measured: 16 wheels, at most 0.14 of the bound; 1 % at 6.7 kN, 0.2 % above 40 kN.)
+        assert!(compared > 10 && worst > 0.0, "{compared} {worst}");
+    }
+
+    /// The standard S1002 / UIC60 strip contact cut by `cut`.
+    fn standard_strips(cut: StripCut) -> WheelRailContact {
+        WheelRailContact::new(
+            &WheelProfile::s1002(),
+            &RailProfile::uic60(),
+            &ContactGeometry::default(),
+        )
+        .unwrap()
+        .with_normal_model(NormalModel::Strips)
+        .with_strip_cut(cut)
     }
 
     #[test]
