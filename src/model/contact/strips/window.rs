@@ -644,7 +644,7 @@ mod tests {
     use crate::model::contact::tests::{
         assert_walk_loaded, loaded_poses, standard, walk_poses, Noise,
     };
-    use crate::model::contact::NormalModel;
+    use crate::model::contact::{NormalModel, StripCut};
 
     /// Debug prints each f64 so that it reads back to its bits (and tells -0 from 0).
     fn bits(p: &Patches) -> String {
@@ -671,8 +671,17 @@ mod tests {
         // A random walk of the pose about each loaded wheel, with steps from 1 nm to 10 um
         // (and 1e-9 .. 1e-5 rad) in every coordinate at once and in the rail height: every
         // call's patches with the kept window equal the full walk's to the last bit, and
-        // every path is taken (kept by the bound, kept with near tests recomputed, walked).
-        let c = standard().with_normal_model(NormalModel::Strips);
+        // every path is taken (kept by the bound, kept with near tests recomputed, walked);
+        // for both strip cuts (the walk's tests are the intervals', whatever their strips).
+        for cut in [StripCut::Arc, StripCut::Interval] {
+            kept_window_walks(cut);
+        }
+    }
+
+    fn kept_window_walks(cut: StripCut) {
+        let c = standard()
+            .with_normal_model(NormalModel::Strips)
+            .with_strip_cut(cut);
         let mut noise = Noise(0x9e37_79b9_7f4a_7c15);
         let (mut kept, mut full) = (Patches::default(), Patches::default());
         let (mut calls, mut loaded) = (0u64, 0usize);
@@ -693,7 +702,7 @@ mod tests {
             walks += n;
         }
         println!(
-            "kept window: {calls} calls, {kept_calls} kept ({:.1} %; {rechecked} with near tests recomputed), {walks} full walks, {loaded} patches",
+            "kept window ({cut:?}): {calls} calls, {kept_calls} kept ({:.1} %; {rechecked} with near tests recomputed), {walks} full walks, {loaded} patches",
             100.0 * kept_calls as f64 / calls as f64
         );
         assert_walk_loaded(calls, loaded);
