@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Generated from src/fmi2/variables.rs by fmu-pack (see README: regenerate modelDescription) -->
-<fmiModelDescription fmiVersion="2.0" modelName="RailWagon" guid="{d47baacd-a28b-940b-53c0-4d4779f66018}" description="Nonlinear 3-D 48-DOF railway wagon on a track with random vertical rail irregularities (Durali and Jalili)" version="0.1.0" generationTool="railwagon fmu-pack" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RailWagon" guid="{c65d7e30-30a5-9b93-6d1a-c7473583ed52}" description="Nonlinear 3-D 48-DOF railway wagon on a track with random vertical rail irregularities (Durali and Jalili)" version="0.1.0" generationTool="railwagon fmu-pack" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RailWagon" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m/s">
@@ -155,7 +155,7 @@
       <Integer min="1" max="3" start="3"/>
     </ScalarVariable>
     <!-- index 15 -->
-    <ScalarVariable name="normal_contact" valueReference="14" description="Normal contact model: 1 = Hertz at the deepest point (eq. 6, the paper&apos;s), 2 = semi-Hertzian patch from the real gap (conformal or worn profiles, about 5x slower), 3 = strips, continuous in the wheel&apos;s position by construction (default), 4 = strips as 3 with one 0.5-mm strip per tread interval instead of two (about 18 % less CPU per step; the verdicts and first trip times of 3, maxima within 0.3 % but the max Q/P of a lifting wheel on similar rails, which no strip width resolves)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="normal_contact" valueReference="14" description="Normal contact model: 1 = Hertz at the deepest point (eq. 6, the paper&apos;s), 2 = semi-Hertzian patch from the real gap (conformal or worn profiles, about 5x slower), 3 = strips, continuous in the wheel&apos;s position by construction (default), 4 = strips as 3 with one 0.5-mm strip per tread interval instead of two (about 18 % fewer instructions per step; the verdicts of 3, on the rigid rail also its first trip times, maxima within 0.7 % but the max Q/P of a lifting wheel on similar rails, which no strip width resolves; docs/performance.md)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="4" start="3"/>
     </ScalarVariable>
     <!-- index 16 -->

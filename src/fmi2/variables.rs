@@ -304,7 +304,7 @@ fn build() -> Vec<Variable> {
         Variable::parameter(
             "normal_contact",
             Type::Integer,
-            "Normal contact model: 1 = Hertz at the deepest point (eq. 6, the paper's), 2 = semi-Hertzian patch from the real gap (conformal or worn profiles, about 5x slower), 3 = strips, continuous in the wheel's position by construction (default), 4 = strips as 3 with one 0.5-mm strip per tread interval instead of two (about 18 % less CPU per step; the verdicts and first trip times of 3, maxima within 0.3 % but the max Q/P of a lifting wheel on similar rails, which no strip width resolves)",
+            "Normal contact model: 1 = Hertz at the deepest point (eq. 6, the paper's), 2 = semi-Hertzian patch from the real gap (conformal or worn profiles, about 5x slower), 3 = strips, continuous in the wheel's position by construction (default), 4 = strips as 3 with one 0.5-mm strip per tread interval instead of two (about 18 % fewer instructions per step; the verdicts of 3, on the rigid rail also its first trip times, maxima within 0.7 % but the max Q/P of a lifting wheel on similar rails, which no strip width resolves; docs/performance.md)",
             Some(f64::from(simulation::NORMAL_HERTZ)),
             Some(f64::from(simulation::NORMAL_STRIPS_WIDE_TREAD)),
             P::Integer(|p| p.normal_contact, |p, v| p.normal_contact = v),

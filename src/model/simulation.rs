@@ -92,8 +92,8 @@ pub const NORMAL_SEMI_HERTZIAN: i32 = 2;
 /// `normal_contact` value of the strip-wise contact, continuous in the pose (`strips.rs`).
 pub const NORMAL_STRIPS: i32 = 3;
 /// `normal_contact` value of the strip-wise contact with one 0.5-mm strip per tread interval
-/// instead of two (`StripCut::Interval`): 18 % fewer instructions per step, the verdicts and
-/// first trip times of 3 (issue 14, session 14; docs/performance.md).
+/// instead of two (`StripCut::Interval`): 18 % fewer instructions per step, the verdicts of 3
+/// and on the rigid rail its first trip times (issue 14, session 14; docs/performance.md).
 pub const NORMAL_STRIPS_WIDE_TREAD: i32 = 4;
 /// `newton_mode` value of the fast step (the default of issue 14's session 5): the quadratic
 /// predictor and the reference convergence test (newmark.rs module docs, docs/performance.md).

@@ -69,8 +69,9 @@ pub enum StripCut {
     /// step; the accuracy table in docs/performance.md). The midpoint rule's error on a Hertz patch of lateral
     /// semi-axis b cut into strips of width w is a ripple with the patch edges' position
     /// between strip midpoints, of mean zero and amplitude up to 3 w^2 / (8 b^2) of the
-    /// load at a given penetration: 0.4 % at b = 4 mm (0.1 % with `Arc`); a wheel's load is
-    /// set by the dynamics, so its penetration takes it up (docs/performance.md, session 14).
+    /// load at a given penetration (the bound: both edges in phase; over the edges' positions
+    /// 0.39 % at b = 4 mm, 0.1 % with `Arc`'s 0.25 mm); a wheel's load is set by the dynamics,
+    /// so its penetration takes most of it up (docs/performance.md, session 14).
     Interval,
 }
 
