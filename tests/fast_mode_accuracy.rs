@@ -321,6 +321,14 @@ fn compare_newton_mode(
     compare_summaries(&fast, &reference, speed, grade, irregularity, distance)
 }
 
+/// The benchmark's case (40 m/s, grade 4, dissimilar), 100 m: `newton_mode` on `model`
+/// against the reference iteration on `reference_model`, as [`compare_summaries`] finds them.
+fn bench_case_failures(model: Model, newton_mode: i32, reference_model: Model) -> Vec<String> {
+    let fast = run_newton_on(model, newton_mode, 40.0, 4, 2, 100.0, 0.5);
+    let reference = run_newton_on(reference_model, NEWTON_REFERENCE, 40.0, 4, 2, 100.0, 0.5);
+    compare_summaries(&fast, &reference, 40.0, 4, 2, 100.0)
+}
+
 /// The failures of a comparison that are about maxima.
 fn maxima_failures(failures: &[String]) -> Vec<String> {
     failures
@@ -586,9 +594,7 @@ fn wide_tread_strips_keep_maxima_and_verdicts_on_a_short_run() {
     // the reference iteration) on the benchmark's case, 100 m: maxima within 1 % and the same
     // verdicts and first trip times (measured over 200 m: within 0.22 %).
     header_for("reference (strips, newton_mode 2) / normal_contact 4, newton_mode 7");
-    let fast = run_newton_on(wide_tread(0.0), NEWTON_RAIL_HEADS, 40.0, 4, 2, 100.0, 0.5);
-    let reference = run_newton_on(RIGID, NEWTON_REFERENCE, 40.0, 4, 2, 100.0, 0.5);
-    let failures = compare_summaries(&fast, &reference, 40.0, 4, 2, 100.0);
+    let failures = bench_case_failures(wide_tread(0.0), NEWTON_RAIL_HEADS, RIGID);
     assert!(failures.is_empty(), "{failures:#?}");
 }
 
@@ -620,9 +626,7 @@ fn rail_head_newton_keeps_maxima_and_verdicts_on_a_short_run() {
     // same equations, so the same rule as the rigid rail's modes: maxima within 1 % of the
     // reference iteration on the same rail, verdicts and first trip times identical.
     header_for("reference Newton iteration / newton_mode 7, flexible rail 3e7 N/m");
-    let fast = run_newton_on(FLEXIBLE_RAIL, NEWTON_RAIL_HEADS, 40.0, 4, 2, 100.0, 0.5);
-    let reference = run_newton_on(FLEXIBLE_RAIL, NEWTON_REFERENCE, 40.0, 4, 2, 100.0, 0.5);
-    let failures = compare_summaries(&fast, &reference, 40.0, 4, 2, 100.0);
+    let failures = bench_case_failures(FLEXIBLE_RAIL, NEWTON_RAIL_HEADS, FLEXIBLE_RAIL);
     assert!(failures.is_empty(), "{failures:#?}");
 }
 
