@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Generated from src/fmi2/variables.rs by fmu-pack (see README: regenerate modelDescription) -->
-<fmiModelDescription fmiVersion="2.0" modelName="RailWagon" guid="{c65d7e30-30a5-9b93-6d1a-c7473583ed52}" description="Nonlinear 3-D 48-DOF railway wagon on a track with random vertical rail irregularities (Durali and Jalili)" version="0.1.0" generationTool="railwagon fmu-pack" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RailWagon" guid="{75937eb7-f1dd-d5ea-cca6-5f97500e3c03}" description="Nonlinear 3-D 48-DOF railway wagon on a track with random vertical rail irregularities (Durali and Jalili)" version="0.1.0" generationTool="railwagon fmu-pack" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RailWagon" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m/s">
@@ -155,8 +155,8 @@
       <Integer min="1" max="3" start="3"/>
     </ScalarVariable>
     <!-- index 15 -->
-    <ScalarVariable name="normal_contact" valueReference="14" description="Normal contact model: 1 = Hertz at the deepest point (eq. 6, the paper&apos;s), 2 = semi-Hertzian patch from the real gap (conformal or worn profiles, about 5x slower), 3 = strips, continuous in the wheel&apos;s position by construction (default), 4 = strips as 3 with one 0.5-mm strip per tread interval instead of two (about 18 % fewer instructions per step; the verdicts of 3, on the rigid rail also its first trip times, maxima within 0.7 % but the max Q/P of a lifting wheel on similar rails, which no strip width resolves; docs/performance.md)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="1" max="4" start="3"/>
+    <ScalarVariable name="normal_contact" valueReference="14" description="Normal contact model: 1 = Hertz at the deepest point (eq. 6, the paper&apos;s), 2 = semi-Hertzian patch from the real gap (conformal or worn profiles, about 5x slower), 3 = strips, continuous in the wheel&apos;s position by construction (default), 4 = strips as 3 with one 0.5-mm strip per tread interval instead of two (about 18 % fewer instructions per step; the verdicts of 3, on the rigid rail also its first trip times, maxima within 0.7 % but the max Q/P of a lifting wheel on similar rails, which no strip width resolves with its midpoint; docs/performance.md), 5 = strips as 4 with each strip&apos;s load the integral of the parabola through its interpenetrations at its start, middle and end instead of its midpoint&apos;s (resolves the patch edges and a patch narrower than a strip: within 0.5 % of 6 on the maxima where 3 is off by up to 2 %, at 3 % less CPU than 3), 6 = strips of 0.05 mm (the converged quadrature the others are measured against, about 2.5x the CPU of 3)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="6" start="3"/>
     </ScalarVariable>
     <!-- index 16 -->
     <ScalarVariable name="rail_lateral_stiffness" valueReference="15" description="Lateral stiffness of the rail head under each wheel, N/m, a massless spring in series with the contact: 0 = rigid rail (the paper&apos;s, default), else 1e6..1e10 (ballasted track about 3e7)" causality="parameter" variability="fixed" initial="exact">

@@ -30,7 +30,8 @@ use std::path::PathBuf;
 use railwagon::model::simulation::{
     Parameters, Simulation, StepOutcome, CREEP_FASTSIM, CREEP_FASTSIM_TABLE, NEWTON_BOUNDED,
     NEWTON_BOUNDED_LOAD, NEWTON_FAST, NEWTON_RAIL_HEADS, NEWTON_REFERENCE, NEWTON_SWITCHING,
-    NORMAL_HERTZ, NORMAL_STRIPS_WIDE_TREAD,
+    NORMAL_HERTZ, NORMAL_STRIPS, NORMAL_STRIPS_FINE, NORMAL_STRIPS_PARABOLIC,
+    NORMAL_STRIPS_WIDE_TREAD,
 };
 
 fn resources() -> PathBuf {
@@ -610,6 +611,135 @@ fn wide_tread_strips_against_the_reference_over_the_study_cases() {
 fn wide_tread_strips_on_the_flexible_rail_over_the_study_cases() {
     header_for("reference (strips, newton_mode 2) / normal_contact 4, newton_mode 7, 3e7 N/m");
     wide_tread_table(3.0e7);
+}
+
+/// The strips of `normal_contact` `model` on a rail of lateral stiffness `rail` (0: rigid).
+const fn strips(normal_contact: i32, rail_lateral_stiffness: f64) -> Model {
+    Model {
+        rail_lateral_stiffness,
+        normal_contact: Some(normal_contact),
+    }
+}
+
+/// `found` with `newton_mode` against the converged quadrature (`normal_contact` 6, strips of
+/// 0.05 mm, with the reference iteration) on the same rail, over the cases (grades 1
+/// and 4, similar and dissimilar, 40 and 100 m/s, 200 m): every verdict and first trip time
+/// identical and every maximum within 1 % (`compare_summaries`), but where the converged
+/// run is itself chaotic at round-off (its maxima move beyond 1 % with mu in its last bits:
+/// the verdicts alone, as in every table) and, with `lift` = Some(tolerance), the max Q/P and
+/// max sum Q/P on similar rails, there the ratios of a lifting wheel (dP/P0 = 1 in each such
+/// case) whose patch vanishes, held to `tolerance` instead. Prints the rows; returns the
+/// failures.
+fn converged_table(found: Model, newton_mode: i32, lift: Option<f64>) -> Vec<String> {
+    let converged = strips(NORMAL_STRIPS_FINE, found.rail_lateral_stiffness);
+    let mut failures = Vec::new();
+    for grade in [1, 4] {
+        for irregularity in [1, 2] {
+            for speed in [40.0, 100.0] {
+                let run = |model, mode, mu| {
+                    run_newton_on(model, mode, speed, grade, irregularity, 200.0, mu)
+                };
+                let compare = |summary: &Summary, against: &Summary| {
+                    compare_summaries(summary, against, speed, grade, irregularity, 200.0)
+                };
+                let reference = run(converged, NEWTON_REFERENCE, 0.5);
+                let summary = run(found, newton_mode, 0.5);
+                let found = compare(&summary, &reference);
+                let perturbed = run(
+                    converged,
+                    NEWTON_REFERENCE,
+                    0.5 * (1.0 + 4.0 * f64::EPSILON),
+                );
+                let chaotic = !maxima_failures(&compare(&perturbed, &reference)).is_empty();
+                for f in found {
+                    let verdict = !verdict_failures(vec![f.clone()]).is_empty();
+                    let lift_ratio = irregularity == 1
+                        && (f.contains(" max Q/P ") || f.contains(" max sum Q/P "));
+                    if verdict || !(chaotic || lift_ratio && lift.is_some()) {
+                        failures.push(f);
+                    } else if chaotic {
+                        println!("chaotic, not asserted: {f}");
+                    } else {
+                        println!("lift ratio, held to {lift:?}: {f}");
+                    }
+                }
+                if let (Some(tolerance), 1, false) = (lift, irregularity, chaotic) {
+                    for (what, value, against) in [
+                        ("max Q/P", summary.max_qp, reference.max_qp),
+                        ("max sum Q/P", summary.max_sum_qp, reference.max_sum_qp),
+                    ] {
+                        if deviation(value, against, 1e-3) > tolerance {
+                            failures.push(format!(
+                                "{speed} m/s, grade {grade}, similar: {what} {value} against {against}"
+                            ));
+                        }
+                    }
+                }
+            }
+        }
+    }
+    failures
+}
+
+#[test]
+fn parabolic_strips_keep_the_converged_maxima_and_verdicts_on_a_short_run() {
+    // `normal_contact` 5 with the default iteration against the converged quadrature (the
+    // strips of 0.05 mm, the reference iteration) on the benchmark's case, 100 m: maxima
+    // within 1 % and the same verdicts and first trip times.
+    header_for("converged (strips of 0.05 mm, newton_mode 2) / normal_contact 5, newton_mode 7");
+    let failures = bench_case_failures(
+        strips(NORMAL_STRIPS_PARABOLIC, 0.0),
+        NEWTON_RAIL_HEADS,
+        strips(NORMAL_STRIPS_FINE, 0.0),
+    );
+    assert!(failures.is_empty(), "{failures:#?}");
+}
+
+#[test]
+#[ignore = "40 runs of 200 m, about four minutes; scripts/accuracy-table"]
+fn parabolic_strips_against_the_converged_strips_over_the_study_cases() {
+    header_for("converged (strips of 0.05 mm, newton_mode 2) / normal_contact 5, newton_mode 7");
+    // Measured (session 15): every verdict and first trip time of the converged strips, the
+    // maxima on dissimilar rails within 0.31 %, the body accelerations within 0.02 %; the
+    // similar rails' lift ratios within 6.3 % (max Q/P at 40 m/s, grade 1), where the
+    // reference strips of every other table are off them by up to 16 %.
+    let failures = converged_table(
+        strips(NORMAL_STRIPS_PARABOLIC, 0.0),
+        NEWTON_RAIL_HEADS,
+        Some(0.1),
+    );
+    assert!(failures.is_empty(), "{failures:#?}");
+}
+
+#[test]
+#[ignore = "40 runs of 200 m on the flexible rail, about ten minutes; scripts/accuracy-table"]
+fn parabolic_strips_on_the_flexible_rail_against_the_converged_strips() {
+    header_for(
+        "converged (strips of 0.05 mm, newton_mode 2) / normal_contact 5, newton_mode 7, 3e7 N/m",
+    );
+    let failures = converged_table(
+        strips(NORMAL_STRIPS_PARABOLIC, 3.0e7),
+        NEWTON_RAIL_HEADS,
+        Some(0.1),
+    );
+    assert!(failures.is_empty(), "{failures:#?}");
+}
+
+#[test]
+#[ignore = "40 runs of 200 m, about four minutes; scripts/accuracy-table"]
+fn default_strips_against_the_converged_strips_over_the_study_cases() {
+    // The reference of every other table (the default strips, the reference iteration)
+    // against the converged quadrature: how far the reference itself is from it. Printed;
+    // only its verdicts are asserted (measured, session 15: at 100 m/s grade 4 dissimilar,
+    // a flange impact, max Q/P 2.0 %, max sum Q/P 1.9 % and max body ay 1.7 % off; on
+    // similar rails the lift ratios by up to 16 %).
+    header_for("converged (strips of 0.05 mm, newton_mode 2) / normal_contact 3, newton_mode 2");
+    let failures = converged_table(strips(NORMAL_STRIPS, 0.0), NEWTON_REFERENCE, None);
+    for f in &failures {
+        println!("the reference off the converged strips: {f}");
+    }
+    let verdicts = verdict_failures(failures);
+    assert!(verdicts.is_empty(), "{verdicts:#?}");
 }
 
 /// The flexible rail of docs/wagon.md (a UIC60 rail on its fastenings, 3e7 N/m per wheel),

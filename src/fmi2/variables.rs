@@ -304,9 +304,9 @@ fn build() -> Vec<Variable> {
         Variable::parameter(
             "normal_contact",
             Type::Integer,
-            "Normal contact model: 1 = Hertz at the deepest point (eq. 6, the paper's), 2 = semi-Hertzian patch from the real gap (conformal or worn profiles, about 5x slower), 3 = strips, continuous in the wheel's position by construction (default), 4 = strips as 3 with one 0.5-mm strip per tread interval instead of two (about 18 % fewer instructions per step; the verdicts of 3, on the rigid rail also its first trip times, maxima within 0.7 % but the max Q/P of a lifting wheel on similar rails, which no strip width resolves; docs/performance.md)",
+            "Normal contact model: 1 = Hertz at the deepest point (eq. 6, the paper's), 2 = semi-Hertzian patch from the real gap (conformal or worn profiles, about 5x slower), 3 = strips, continuous in the wheel's position by construction (default), 4 = strips as 3 with one 0.5-mm strip per tread interval instead of two (about 18 % fewer instructions per step; the verdicts of 3, on the rigid rail also its first trip times, maxima within 0.7 % but the max Q/P of a lifting wheel on similar rails, which no strip width resolves with its midpoint; docs/performance.md), 5 = strips as 4 with each strip's load the integral of the parabola through its interpenetrations at its start, middle and end instead of its midpoint's (resolves the patch edges and a patch narrower than a strip: within 0.5 % of 6 on the maxima where 3 is off by up to 2 %, at 3 % less CPU than 3), 6 = strips of 0.05 mm (the converged quadrature the others are measured against, about 2.5x the CPU of 3)",
             Some(f64::from(simulation::NORMAL_HERTZ)),
-            Some(f64::from(simulation::NORMAL_STRIPS_WIDE_TREAD)),
+            Some(f64::from(simulation::NORMAL_STRIPS_FINE)),
             P::Integer(|p| p.normal_contact, |p, v| p.normal_contact = v),
         ),
         Variable::parameter(

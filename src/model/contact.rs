@@ -45,7 +45,7 @@ mod minima_window;
 mod strips;
 
 pub use strips::window::StripWindow;
-pub use strips::StripCut;
+pub use strips::{StripCut, StripRule};
 
 /// Everything fixed about a wheel on its rail (Table 3 of the paper unless noted).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -1122,6 +1122,17 @@ impl WheelRailContact {
     /// How the wheel is cut into strips.
     pub fn strip_cut(&self) -> StripCut {
         self.strips.cut()
+    }
+
+    /// The same contact with each strip's load integrated by `rule` (`NormalModel::Strips`).
+    pub fn with_strip_rule(mut self, rule: StripRule) -> Self {
+        self.strips.set_rule(rule);
+        self
+    }
+
+    /// How a strip's load is integrated.
+    pub fn strip_rule(&self) -> StripRule {
+        self.strips.rule()
     }
 
     /// How the normal problem is solved.

@@ -19,7 +19,7 @@ use crate::model::alignment::{cant_deficiency, Alignment, CurveDesign};
 use crate::model::assess::{AssessInput, Assessment, AssessmentSettings, WheelInput};
 use crate::model::bodies::{PITCH, ROLL, X, Y, YAW, Z};
 use crate::model::contact::{
-    ContactGeometry, NormalModel, Refine, StripCut, WheelRailContact, WheelsetPose,
+    ContactGeometry, NormalModel, Refine, StripCut, StripRule, WheelRailContact, WheelsetPose,
 };
 use crate::model::creep::{CreepModel, CreepSolver};
 use crate::model::input_files::InputFiles;
@@ -95,6 +95,15 @@ pub const NORMAL_STRIPS: i32 = 3;
 /// instead of two (`StripCut::Interval`): 18 % fewer instructions per step, the verdicts of 3
 /// and on the rigid rail its first trip times (issue 14, session 14; docs/performance.md).
 pub const NORMAL_STRIPS_WIDE_TREAD: i32 = 4;
+/// `normal_contact` value of the strip-wise contact with one strip per tread interval, each
+/// strip's load the integral of the parabola through its interpenetrations at its start,
+/// middle and end (`StripRule::Parabola`) instead of its midpoint's (issue 14, session 15;
+/// docs/performance.md).
+pub const NORMAL_STRIPS_PARABOLIC: i32 = 5;
+/// `normal_contact` value of the strip-wise contact on strips of 0.05 mm (`StripCut::Fine`,
+/// the midpoint rule): the converged quadrature the others are measured against, about
+/// 2.5 times the default's cost (issue 14, session 15).
+pub const NORMAL_STRIPS_FINE: i32 = 6;
 /// `newton_mode` value of the fast step (the default of issue 14's session 5): the quadratic
 /// predictor and the reference convergence test (newmark.rs module docs, docs/performance.md).
 pub const NEWTON_FAST: i32 = 1;
@@ -365,11 +374,11 @@ impl Parameters {
                 "0 <= fade_in_length <= 1000 m",
             );
         }
-        if !(NORMAL_HERTZ..=NORMAL_STRIPS_WIDE_TREAD).contains(&self.normal_contact) {
+        if !(NORMAL_HERTZ..=NORMAL_STRIPS_FINE).contains(&self.normal_contact) {
             return out(
                 "normal_contact",
                 f64::from(self.normal_contact),
-                "1 (Hertz, eq. 6), 2 (semi-Hertzian), 3 (strips) or 4 (strips, wide on the tread)",
+                "1 (Hertz, eq. 6), 2 (semi-Hertzian), 3 (strips), 4 (strips, wide on the tread), 5 (strips, parabolic) or 6 (strips, fine)",
             );
         }
         let k_r = self.rail_lateral_stiffness;
@@ -1842,6 +1851,7 @@ fn contact_tables(
         normal_model: NormalModel,
         refine: Refine,
         strip_cut: StripCut,
+        strip_rule: StripRule,
         contact: Arc<WheelRailContact>,
         flange_angle: f64,
     }
@@ -1856,7 +1866,9 @@ fn contact_tables(
     };
     let normal_model = match parameters.normal_contact {
         NORMAL_SEMI_HERTZIAN => NormalModel::SemiHertzian,
-        NORMAL_STRIPS | NORMAL_STRIPS_WIDE_TREAD => NormalModel::Strips,
+        NORMAL_STRIPS | NORMAL_STRIPS_WIDE_TREAD | NORMAL_STRIPS_PARABOLIC | NORMAL_STRIPS_FINE => {
+            NormalModel::Strips
+        }
         _ => NormalModel::Hertz,
     };
     // The reference step keeps the reference refinement of the contact search (issue 14).
@@ -1865,10 +1877,11 @@ fn contact_tables(
     } else {
         Refine::FromVertex
     };
-    let strip_cut = if parameters.normal_contact == NORMAL_STRIPS_WIDE_TREAD {
-        StripCut::Interval
-    } else {
-        StripCut::Arc
+    let (strip_cut, strip_rule) = match parameters.normal_contact {
+        NORMAL_STRIPS_WIDE_TREAD => (StripCut::Interval, StripRule::Midpoint),
+        NORMAL_STRIPS_PARABOLIC => (StripCut::Interval, StripRule::Parabola),
+        NORMAL_STRIPS_FINE => (StripCut::Fine, StripRule::Midpoint),
+        _ => (StripCut::Arc, StripRule::Midpoint),
     };
     let wheel_path = resolve_resource(resources, &parameters.wheel_profile);
     let rail_path = resolve_resource(resources, &parameters.rail_profile);
@@ -1889,6 +1902,7 @@ fn contact_tables(
                 && e.normal_model == normal_model
                 && e.refine == refine
                 && e.strip_cut == strip_cut
+                && e.strip_rule == strip_rule
         }) {
             return Ok((Arc::clone(&e.contact), e.flange_angle));
         }
@@ -1900,7 +1914,8 @@ fn contact_tables(
             .map_err(|e| setup("wheel_profile / rail_profile")(&e))?
             .with_normal_model(normal_model)
             .with_refine(refine)
-            .with_strip_cut(strip_cut),
+            .with_strip_cut(strip_cut)
+            .with_strip_rule(strip_rule),
     );
     let flange_angle = wheel.max_flange_angle();
     if let Some((wheel, rail)) = bytes {
@@ -1915,6 +1930,7 @@ fn contact_tables(
             normal_model,
             refine,
             strip_cut,
+            strip_rule,
             contact: Arc::clone(&contact),
             flange_angle,
         });
@@ -1977,7 +1993,7 @@ pub(crate) mod tests {
         // Ranges from the issue: speed > 0, grade 0..=6, rail_irregularity 1..=2, mu in [0, 1].
         type Spoil = fn(&mut Parameters);
         let cases: [(Spoil, &str); 9] = [
-            (|p| p.normal_contact = 5, "normal_contact"),
+            (|p| p.normal_contact = 7, "normal_contact"),
             (|p| p.speed = 0.0, "speed"),
             (|p| p.speed = 0.5 * SPEED_MIN, "speed"),
             (|p| p.speed = f64::NAN, "speed"),

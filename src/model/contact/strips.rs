@@ -73,6 +73,104 @@ pub enum StripCut {
     /// 0.39 % at b = 4 mm, 0.1 % with `Arc`'s 0.25 mm); a wheel's load is set by the dynamics,
     /// so its penetration takes most of it up (docs/performance.md, session 14).
     Interval,
+    /// Strips of at most [`FINE_STRIP_ARC`] of arc (0.05 mm, a tenth of `Arc`'s): the
+    /// converged quadrature the tests hold the other cuts and rules to (not an FMU option;
+    /// about ten times the strips).
+    Fine,
+}
+
+/// Largest strip arc of [`StripCut::Fine`], m.
+const FINE_STRIP_ARC: f64 = 0.05e-3;
+
+/// How a strip's load is integrated over its width.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum StripRule {
+    /// The midpoint rule: the strip carries its midpoint's interpenetration over its whole
+    /// arc (`normal_contact` 3 and 4).
+    #[default]
+    Midpoint,
+    /// The local parabola, integrated exactly: across the strip the interpenetration is
+    /// h(a) = h_m + h'_m a - B a^2 (a the arc coordinate from the midpoint, h_m and h'_m
+    /// the midpoint's value and slope along the arc, B the strip's lateral relative
+    /// curvature, as Hertz's h = delta - B y^2), and the strip carries c times the integral
+    /// of max(0, h) over its arc ([`parabola_area`]). For constant curvatures that is the
+    /// exact integral of the line load at any strip width, so the patch edges and a patch
+    /// narrower than a strip carry Hertz's load, not the midpoint rule's ripple
+    /// (`normal_contact` 5, with one strip per tread interval; issue 14).
+    Parabola,
+}
+
+/// The integral of max(0, q) over |a| <= w / 2, m^2, with q the parabola through the
+/// interpenetrations `h` at a = -w / 2, 0, w / 2: Simpson's rule (exact for a parabola) over
+/// each part of the interval between q's roots where q is positive, from values that are not
+/// negative there (no cancellation; the roots by the stable quadratic formula, finite where q
+/// is a line). Continuous in its arguments; 0 for NaN ones.
+#[inline(always)]
+fn parabola_area(h: [f64; 3], w: f64) -> f64 {
+    let [h_lo, h_mid, h_hi] = h;
+    let half = 0.5 * w;
+    if h_lo >= 0.0 && h_mid >= 0.0 && h_hi >= 0.0 && h_lo + h_hi <= 2.0 * h_mid {
+        // Concave and positive at both ends: positive throughout.
+        return w * (h_lo + 4.0 * h_mid + h_hi) * (1.0 / 6.0);
+    }
+    if h_lo <= 0.0 && h_mid <= 0.0 && h_hi <= 0.0 && h_lo + h_hi >= 2.0 * h_mid {
+        // Convex and not positive at its ends: below the larger end value throughout.
+        return 0.0;
+    }
+    // q(a) = h_mid + p a + k a^2.
+    let inv_w = 1.0 / w;
+    let p = (h_hi - h_lo) * inv_w;
+    let k = 2.0 * (h_lo + h_hi - 2.0 * h_mid) * inv_w * inv_w;
+    let q = |a: f64| h_mid + a * (p + k * a);
+    let mut cuts = [-half, half, half, half];
+    let mut n = 1;
+    let disc = p * p - 4.0 * k * h_mid;
+    if disc > 0.0 {
+        let m = -0.5 * (p + disc.sqrt().copysign(p));
+        // Roots m / k and h_mid / m (m != 0 where disc > 0); a zero k leaves the line's root.
+        let roots = [if k != 0.0 { m / k } else { f64::NAN }, h_mid / m];
+        let (r1, r2) = (roots[0].min(roots[1]), roots[0].max(roots[1]));
+        for r in [r1, r2] {
+            if r > -half && r < half {
+                cuts[n] = r;
+                n += 1;
+            }
+        }
+    }
+    cuts[n] = half;
+    let mut area = 0.0;
+    for i in 0..n {
+        let (a, b) = (cuts[i], cuts[i + 1]);
+        let mid = 0.5 * (a + b);
+        let qm = q(mid);
+        if b > a && qm > 0.0 {
+            area += (b - a) * (q(a).max(0.0) + 4.0 * qm + q(b).max(0.0)) * (1.0 / 6.0);
+        }
+    }
+    area
+}
+
+/// The largest |h''| (1/m) a strip's three interpenetrations are taken to describe a smooth
+/// gap: twice the relative curvature of a 1-mm radius, beyond any S1002 / UIC60 feature (the
+/// flange root's R13 on the gauge corner's R13 has B <= 80 1/m, |h''| <= 160 1/m). A larger
+/// second difference is a strip end off the rail head (`NO_RAIL`) or across a profile's
+/// joint, and there the parabola through the three values means nothing.
+const SMOOTH_CURVATURE: f64 = 2000.0;
+
+/// A strip's integral of max(0, h) over its arc `w`, m^2, by `StripRule::Parabola`, from
+/// its interpenetrations `h` at its start, middle and end: [`parabola_area`] where the second
+/// difference d2 = h_lo + h_hi - 2 h_mid is that of a smooth gap (|d2| <= `SMOOTH_CURVATURE`
+/// w^2 / 4), the midpoint rule's max(0, h_mid) w beyond twice that, blended linearly in
+/// between (continuous in the values).
+#[inline(always)]
+fn strip_area(h: [f64; 3], w: f64) -> f64 {
+    let d2 = h[0] + h[2] - 2.0 * h[1];
+    let smooth = (2.0 - d2.abs() / (SMOOTH_CURVATURE * 0.25 * w * w)).clamp(0.0, 1.0);
+    if smooth == 1.0 {
+        parabola_area(h, w)
+    } else {
+        smooth * parabola_area(h, w) + (1.0 - smooth) * h[1].max(0.0) * w
+    }
 }
 
 /// Most strips per 0.5-mm wheel interval (the 70-degree flange has 1.46 mm of arc there).
@@ -129,7 +227,10 @@ impl Run {
 pub(super) struct StripTable {
     /// How the intervals were cut.
     cut: StripCut,
-    start: Vec<u32>,
+    /// How a strip's load is integrated.
+    rule: StripRule,
+    /// The strips of wheel interval i, `range[i].0 .. range[i].1`.
+    range: Vec<(u32, u32)>,
     /// Profile coordinate of the midpoint, m.
     s: Vec<f64>,
     /// Axle coordinate eta = tape offset + s, m.
@@ -146,6 +247,17 @@ pub(super) struct StripTable {
     inv_a: Vec<f64>,
     /// Length of the strip along s, m.
     ds: Vec<f64>,
+    /// Axle coordinate, radius and dr/ds of the Hermite wheel at the strip's ends s -+ ds / 2
+    /// (`StripRule::Parabola`).
+    lo_eta: Vec<f64>,
+    lo_r: Vec<f64>,
+    lo_dr: Vec<f64>,
+    hi_eta: Vec<f64>,
+    hi_r: Vec<f64>,
+    hi_dr: Vec<f64>,
+    /// Whether the strip's start is the previous strip's end (its `lo_*` are that strip's
+    /// `hi_*`, the same bits, so the end is evaluated once).
+    joined: Vec<bool>,
     /// The line-load coefficient 3/4 K_h sqrt(B) over t = B / A ([`StripTable::coefficient`]):
     /// node k's value and its difference to node k + 1.
     coef: Vec<[f64; 2]>,
@@ -171,7 +283,7 @@ impl StripTable {
         let nodes = 2 * LINE_OCTAVES as usize * per_octave + 1;
         let mut t = StripTable {
             cut,
-            start: Vec::with_capacity(n),
+            range: Vec::with_capacity(n),
             ..StripTable::default()
         };
         // 3/4 K_h(A, B) sqrt(B) is of degree 0 in the curvatures: a function of B / A alone,
@@ -189,36 +301,41 @@ impl StripTable {
             values.push(0.75 * hertz_stiffness(hertz, a, b, e_star) * b.sqrt());
         }
         t.coef = values.windows(2).map(|c| [c[0], c[1] - c[0]]).collect();
-        for i in 0..n.saturating_sub(1) {
-            t.start.push(t.s.len() as u32);
-            if !(w.contactable[i] && w.contactable[i + 1]) {
+        let node = |i: usize| w.s0 + i as f64 * w.ds;
+        let arc = |i: usize| w.ds * (1.0 + w.radius_slope[i].powi(2)).sqrt();
+        let contactable = |i: usize| w.contactable[i] && w.contactable[i + 1];
+        let mut i = 0;
+        while i + 1 < n {
+            let first = t.s.len() as u32;
+            if !contactable(i) {
+                t.range.push((first, first));
+                i += 1;
                 continue;
             }
-            let s0 = w.s0 + i as f64 * w.ds;
-            let arc = w.ds * (1.0 + w.radius_slope[i].powi(2)).sqrt();
-            let m = if cut == StripCut::Interval && arc <= STRIP_ARC * (1.0 + STRIP_ARC_SLACK) {
-                1
-            } else {
-                ((arc / STRIP_ARC).ceil() as usize).clamp(1, MAX_STRIPS)
+            let m = match cut {
+                StripCut::Interval if arc(i) <= STRIP_ARC * (1.0 + STRIP_ARC_SLACK) => 1,
+                StripCut::Fine => ((arc(i) / FINE_STRIP_ARC).ceil() as usize).max(1),
+                _ => ((arc(i) / STRIP_ARC).ceil() as usize).clamp(1, MAX_STRIPS),
             };
-            let ds = w.ds / m as f64;
+            let (s0, ds) = (node(i), w.ds / m as f64);
+            // The ends on the nodes exactly, so that neighbouring strips share them.
+            let end = |q: usize| match q {
+                0 => node(i),
+                q if q == m => node(i + 1),
+                q => s0 + q as f64 * ds,
+            };
             for q in 0..m {
-                let s = s0 + (q as f64 + 0.5) * ds;
-                let (r, dr, d2r) = w.at2(s);
-                let (_, _, kw) = w.at(s);
-                let a_curv = 0.5 / (r * (1.0 + dr * dr).sqrt());
-                t.s.push(s);
-                t.eta.push(tape_offset + s);
-                t.r.push(r);
-                t.dr.push(dr);
-                t.d2r.push(d2r);
-                t.kw.push(kw);
-                t.a_curv.push(a_curv);
-                t.inv_a.push(1.0 / a_curv.max(MIN_CURVATURE));
-                t.ds.push(ds);
+                t.push_strip(
+                    w,
+                    tape_offset,
+                    [end(q), s0 + (q as f64 + 0.5) * ds, end(q + 1)],
+                );
+                // (The midpoint rule's strips as they were: midpoint s0 + (q + 1/2) ds, length ds.)
+                *t.ds.last_mut().expect("a strip") = ds;
             }
+            t.range.push((first, t.s.len() as u32));
+            i += 1;
         }
-        t.start.push(t.s.len() as u32);
         // `LANES` unused strips after the last, so that every block reads whole arrays.
         for _ in 0..batch::LANES {
             for (v, fill) in [
@@ -231,9 +348,16 @@ impl StripTable {
                 (&mut t.a_curv, 1.0),
                 (&mut t.inv_a, 1.0),
                 (&mut t.ds, 0.0),
+                (&mut t.lo_eta, 0.0),
+                (&mut t.lo_r, 1.0),
+                (&mut t.lo_dr, 0.0),
+                (&mut t.hi_eta, 0.0),
+                (&mut t.hi_r, 1.0),
+                (&mut t.hi_dr, 0.0),
             ] {
                 v.push(fill);
             }
+            t.joined.push(false);
         }
         t
     }
@@ -264,12 +388,52 @@ impl StripTable {
         self.cut
     }
 
+    /// How a strip's load is integrated.
+    pub(super) fn rule(&self) -> StripRule {
+        self.rule
+    }
+
+    /// The same strips with their loads integrated by `rule`.
+    pub(super) fn set_rule(&mut self, rule: StripRule) {
+        self.rule = rule;
+    }
+
     /// The strip index range of wheel interval `i`.
     #[inline]
     fn of(&self, i: usize) -> (usize, usize) {
-        match (self.start.get(i), self.start.get(i + 1)) {
-            (Some(&a), Some(&b)) => (a as usize, b as usize),
-            _ => (0, 0),
+        match self.range.get(i) {
+            Some(&(a, b)) => (a as usize, b as usize),
+            None => (0, 0),
+        }
+    }
+
+    /// Appends the strip from profile coordinate `lo` to `hi` with its middle at `mid`: the
+    /// wheel's values there, its length hi - lo, and whether it starts where the last strip
+    /// ended (then its start's values are that strip's end's, the same bits).
+    fn push_strip(&mut self, w: &WheelTable, tape_offset: f64, [lo, mid, hi]: [f64; 3]) {
+        let t = self;
+        let (r, dr, d2r) = w.at2(mid);
+        let (_, _, kw) = w.at(mid);
+        let a_curv = 0.5 / (r * (1.0 + dr * dr).sqrt());
+        let joined = t.hi_eta.last() == Some(&(tape_offset + lo));
+        t.s.push(mid);
+        t.eta.push(tape_offset + mid);
+        t.r.push(r);
+        t.dr.push(dr);
+        t.d2r.push(d2r);
+        t.kw.push(kw);
+        t.a_curv.push(a_curv);
+        t.inv_a.push(1.0 / a_curv.max(MIN_CURVATURE));
+        t.ds.push(hi - lo);
+        t.joined.push(joined);
+        for (end, eta, r, dr) in [
+            (lo, &mut t.lo_eta, &mut t.lo_r, &mut t.lo_dr),
+            (hi, &mut t.hi_eta, &mut t.hi_r, &mut t.hi_dr),
+        ] {
+            let (r_end, dr_end, _) = w.at(end);
+            eta.push(tape_offset + end);
+            r.push(r_end);
+            dr.push(dr_end);
         }
     }
 }
@@ -852,8 +1016,12 @@ impl WheelRailContact {
 
     /// The loads of strips `a .. b` (module docs) added to the runs in order, an unloaded
     /// strip closing the open run; [`batch::LANES`] strips at a time.
-    #[inline]
+    #[inline(always)]
     fn add_strips(&self, f: &Frame, rail_z: f64, a: usize, b: usize, runs: &mut Runs) {
+        if self.strips.rule == StripRule::Parabola {
+            self.add_parabolic_strips(f, rail_z, a, b, runs);
+            return;
+        }
         let mut from = a;
         while from < b {
             let m = (b - from).min(batch::LANES);
@@ -933,6 +1101,110 @@ impl WheelRailContact {
                 x: load * x[j],
                 a_curv: load * a_curv[j],
                 b_curv: load * b_curv[j],
+                radius: load * r[j],
+                s: load * s[j],
+            });
+        }
+    }
+
+    /// [`Self::add_strips`] by `StripRule::Parabola` (out of line: inlined, it made the
+    /// midpoint rule's walk 0.6 % dearer).
+    #[inline(never)]
+    fn add_parabolic_strips(&self, f: &Frame, rail_z: f64, a: usize, b: usize, runs: &mut Runs) {
+        let mut from = a;
+        while from < b {
+            let m = (b - from).min(batch::LANES);
+            self.parabola_block(f, rail_z, from, m, runs);
+            from += m;
+        }
+    }
+
+    /// [`Self::strip_block`]'s strips by `StripRule::Parabola`: the envelope points at each
+    /// strip's start, middle and end (a start shared with the previous strip's end is
+    /// evaluated once), their vertical gaps over the Hermite rail, and the interpenetration
+    /// along the strip's normal h = -g cos(gamma), gamma the angle of the chord from start
+    /// to end (the envelope's tangent there to second order); the load is c times
+    /// [`strip_area`] over the chord's length, at the middle's point, curvatures and c;
+    /// loaded where that area is positive and the chord faces the rail (du > 0).
+    #[inline(always)]
+    fn parabola_block(&self, f: &Frame, rail_z: f64, from: usize, m: usize, runs: &mut Runs) {
+        const L: usize = batch::LANES;
+        let t = &self.strips;
+        let points = |eta: &Vec<f64>, r: &Vec<f64>, dr: &Vec<f64>| {
+            let (eta, r, dr) = (
+                batch::block(eta, from),
+                batch::block(r, from),
+                batch::block(dr, from),
+            );
+            crate::simd::dispatch(
+                #[inline(always)]
+                || batch::envelope_block(f, eta, r, dr),
+            )
+        };
+        let (u_mid, z_mid) = points(&t.eta, &t.r, &t.dr);
+        let (u_hi, z_hi) = points(&t.hi_eta, &t.hi_r, &t.hi_dr);
+        let joined = batch::block(&t.joined, from);
+        let (kw, inv_a, a_curv) = (
+            batch::block(&t.kw, from),
+            batch::block(&t.inv_a, from),
+            batch::block(&t.a_curv, from),
+        );
+        let (r, dr, s, eta) = (
+            batch::block(&t.r, from),
+            batch::block(&t.dr, from),
+            batch::block(&t.s, from),
+            batch::block(&t.eta, from),
+        );
+        // The previous lane's end: its point (u, z) and vertical gap.
+        let mut previous = (f64::NAN, f64::NAN, f64::NAN);
+        for j in 0..m.min(L) {
+            let (u_lo, z_lo, g_lo) = if j > 0 && joined[j] {
+                previous
+            } else {
+                let k = from + j;
+                let (u, z, _) = f.envelope(t.lo_eta[k], t.lo_r[k], t.lo_dr[k]);
+                let (height, _) = self.lanes.height_curvature(u);
+                (u, z, z - height - rail_z)
+            };
+            let (height, _) = self.lanes.height_curvature(u_hi[j]);
+            let g_hi = z_hi[j] - height - rail_z;
+            previous = (u_hi[j], z_hi[j], g_hi);
+            let (height, rail_curvature) = self.lanes.height_curvature(u_mid[j]);
+            let g_mid = z_mid[j] - height - rail_z;
+            let (du, dz) = (u_hi[j] - u_lo, z_hi[j] - z_lo);
+            let chord = (du * du + dz * dz).sqrt();
+            let cos_gamma = du / chord;
+            let area = strip_area(
+                [-g_lo * cos_gamma, -g_mid * cos_gamma, -g_hi * cos_gamma],
+                chord,
+            );
+            if !(area > 0.0 && du > 0.0) {
+                runs.open = false;
+                continue;
+            }
+            let b_curv = 0.5 * (kw[j] - rail_curvature);
+            let load = t.coefficient(
+                &self.hertz,
+                inv_a[j],
+                b_curv.max(MIN_CURVATURE),
+                self.e_star,
+            ) * area;
+            if !load.is_finite() {
+                continue;
+            }
+            let sin_gamma = dz / chord;
+            // The middle's lead on the envelope (`Frame::envelope`'s x).
+            let st = (-dr[j] * f.tps).clamp(-0.95, 0.95);
+            let x = -eta[j] * f.sps + r[j] * st * f.cps;
+            runs.add(&Run {
+                load,
+                fu: -load * sin_gamma,
+                fz: load * cos_gamma,
+                u: load * u_mid[j],
+                z: load * z_mid[j],
+                x: load * x,
+                a_curv: load * a_curv[j],
+                b_curv: load * b_curv,
                 radius: load * r[j],
                 s: load * s[j],
             });
@@ -1322,6 +1594,148 @@ mod tests {
         println!("interval cut: {compared} wheels, largest difference {worst:.3} of the bound");
         // (Measured: 16 wheels, at most 0.14 of the bound; 1 % at 6.7 kN, 0.2 % above 40 kN.)
         assert!(compared > 10 && worst > 0.0, "{compared} {worst}");
+    }
+
+    #[test]
+    fn parabola_area_is_the_integral_of_the_clipped_parabola() {
+        // Against a 40,000-point midpoint sum of max(0, q(a)) (its error below 1e-8 of the
+        // integral where q is smooth, and h_max w / 40,000 at most across a root), over
+        // random strips with every sign pattern of the three values, concave and convex:
+        // Simpson's rule on the positive parts is exact for a parabola.
+        use crate::model::contact::tests::Noise;
+        let mut noise = Noise(0x2545_f491_4f6c_dd1d);
+        let mut loaded = 0;
+        for case in 0..4000 {
+            let w = 0.2e-3 + 0.8e-3 * (0.5 + 0.5 * noise.next());
+            let scale = [1e-8, 1e-6, 1e-4][case % 3];
+            let h = [
+                noise.next() * scale,
+                noise.next() * scale,
+                noise.next() * scale,
+            ];
+            let q = |a: f64| {
+                let t = a / w;
+                h[1] + t * (h[2] - h[0]) + 2.0 * t * t * (h[0] + h[2] - 2.0 * h[1])
+            };
+            let n = 40_000;
+            let sum: f64 = (0..n)
+                .map(|i| q(-0.5 * w + (i as f64 + 0.5) * w / n as f64).max(0.0))
+                .sum::<f64>()
+                * (w / n as f64);
+            let found = parabola_area(h, w);
+            let h_max = h.iter().fold(0.0f64, |m, &x| m.max(x.abs()));
+            let tolerance = 1e-7 * sum + 2.0 * h_max * w / n as f64;
+            assert!(
+                (found - sum).abs() <= tolerance && found >= 0.0,
+                "h {h:?} w {w}: {found} against {sum}"
+            );
+            loaded += usize::from(found > 0.0);
+        }
+        assert!(loaded > 2000 && loaded < 3900, "{loaded}");
+        // Where q is the line through its ends (h_mid their mean), the root is the line's.
+        let line = parabola_area([-1e-6, 0.0, 1e-6], 1e-3);
+        assert!((line - 0.25e-9).abs() < 1e-22, "{line}");
+        // Non-finite values carry nothing.
+        assert_eq!(parabola_area([f64::NAN, 1e-6, 1e-6], 1e-3), 0.0);
+    }
+
+    #[test]
+    fn strip_area_is_continuous_where_the_parabola_gives_way() {
+        // Across the second difference at which the parabola gives way to the midpoint
+        // rule (1 and 2 times SMOOTH_CURVATURE w^2 / 4) the area moves by no more than the
+        // values do; beyond twice it is the midpoint rule's.
+        let w = 0.5e-3;
+        let limit = SMOOTH_CURVATURE * 0.25 * w * w;
+        let at = |d2: f64| strip_area([1e-5 + d2, 1e-5, 1e-5], w);
+        for edge in [limit, 2.0 * limit] {
+            let (below, above) = (at(edge * (1.0 - 1e-9)), at(edge * (1.0 + 1e-9)));
+            assert!(
+                (below - above).abs() <= 1e-8 * below.abs().max(1e-12),
+                "{below} {above}"
+            );
+        }
+        assert_eq!(at(3.0 * limit), 1e-5 * w);
+    }
+
+    #[test]
+    fn parabolic_strips_carry_the_fine_strips_load() {
+        // The wheels of `loaded_poses` (1 kN .. 1 MN, tread to flange, yawed and rolled):
+        // each wheel's total vertical force by the parabolic rule on one strip per tread
+        // interval (`normal_contact` 5) against the midpoint rule on strips of 0.05 mm
+        // (`StripCut::Fine`, `normal_contact` 6: its own ripple 3 w^2 / (8 b^2) is below
+        // 1e-4 for patch semi-axes b >= 2 mm): within 0.3 % (measured: 0.24 %, on a 160-kN
+        // flange contact 315 um deep), where the default midpoint strips (0.25 mm on the
+        // tread) are off by up to 14 % (measured: a 1-kN flange contact at y = -7.5 mm).
+        let fine = standard_strips(StripCut::Fine);
+        let parabolic = standard_strips(StripCut::Interval).with_strip_rule(StripRule::Parabola);
+        let midpoint = standard_strips(StripCut::Arc);
+        let vertical = |p: &Patches| {
+            p.as_slice()
+                .iter()
+                .map(|q| q.hertz_force() * q.normal.z)
+                .sum::<f64>()
+        };
+        let (mut pf, mut pc) = (Patches::default(), Patches::default());
+        let (mut compared, mut worst, mut worst_midpoint) = (0, 0.0f64, 0.0f64);
+        for (side, pose, rail_z) in crate::model::contact::tests::loaded_poses(&fine) {
+            fine.patches(side, &pose, rail_z, &mut pf);
+            let reference = vertical(&pf);
+            if !(1e3..1e6).contains(&reference) {
+                continue;
+            }
+            parabolic.patches(side, &pose, rail_z, &mut pc);
+            worst = worst.max((vertical(&pc) / reference - 1.0).abs());
+            midpoint.patches(side, &pose, rail_z, &mut pc);
+            worst_midpoint = worst_midpoint.max((vertical(&pc) / reference - 1.0).abs());
+            compared += 1;
+        }
+        println!(
+            "{compared} wheels: parabolic within {worst:.2e} of the fine strips, the default midpoint strips within {worst_midpoint:.2e}"
+        );
+        assert!(compared > 10 && worst < 3e-3, "{compared} {worst}");
+        assert!(worst_midpoint > 0.1, "{worst_midpoint}");
+    }
+
+    #[test]
+    fn parabolic_strips_resolve_a_vanishing_patch() {
+        // A tread wheel lifted through its last microns (the rest pose at lateral shifts 0,
+        // 3 and -4 mm, yaw 1 mrad, sunk by 20 um down to 0.3 um, 6.6 kN down to 11 N): the
+        // parabolic strips against the fine ones within 0.1 % at 20 um, 0.5 % at 5 um, 1 % at
+        // 1 um and 4 % at 0.3 um (measured: 0.02 %, 0.18 %, 0.34 % and 1.9 %; the fine strips'
+        // own ripple grows as the patch narrows towards their 0.05 mm), where the midpoint
+        // rule on one strip per tread interval is off by more than 20 % (measured: up to 15 %
+        // at 1 um, and nothing carried at 0.3 um, its one loaded strip left between midpoints).
+        let fine = standard_strips(StripCut::Fine);
+        let parabolic = standard_strips(StripCut::Interval).with_strip_rule(StripRule::Parabola);
+        let wide = standard_strips(StripCut::Interval);
+        let (mut pf, mut pc) = (Patches::default(), Patches::default());
+        let vertical = |c: &WheelRailContact, pose: &WheelsetPose, p: &mut Patches| {
+            c.patches(Side::Left, pose, 0.0, p);
+            p.as_slice()
+                .iter()
+                .map(|q| q.hertz_force() * q.normal.z)
+                .sum::<f64>()
+        };
+        let mut worst_wide = 0.0f64;
+        for y in [0.0, 3e-3, -4e-3] {
+            let (rest, _, _) = fine.rigid_contact(y, 1e-3, 0.0, 0.0).expect("on the rail");
+            for (depth, tolerance) in [(20e-6, 1e-3), (5e-6, 5e-3), (1e-6, 1e-2), (0.3e-6, 4e-2)] {
+                let pose = WheelsetPose {
+                    z: rest.z - depth,
+                    ..rest
+                };
+                let reference = vertical(&fine, &pose, &mut pf);
+                let found = vertical(&parabolic, &pose, &mut pc);
+                let error = (found / reference - 1.0).abs();
+                assert!(
+                    error < tolerance,
+                    "y {y} depth {depth}: {found} N against {reference} N"
+                );
+                worst_wide =
+                    worst_wide.max((vertical(&wide, &pose, &mut pc) / reference - 1.0).abs());
+            }
+        }
+        assert!(worst_wide > 0.2, "{worst_wide}");
     }
 
     /// The standard S1002 / UIC60 strip contact cut by `cut`.
