@@ -512,6 +512,30 @@ fn switching_damping_newton_against_the_reference_over_every_grade() {
     );
 }
 
+/// The cases, (speed m/s, grade, irregularity) in the tables' order: grades 1 and 4,
+/// similar and dissimilar, 40 and 100 m/s.
+fn study_cases() -> impl Iterator<Item = (f64, i32, i32)> {
+    [1, 4].into_iter().flat_map(|grade| {
+        [1, 2]
+            .into_iter()
+            .flat_map(move |irregularity| [40.0, 100.0].map(|speed| (speed, grade, irregularity)))
+    })
+}
+
+/// One case's 200-m run of a model with an iteration and a friction coefficient.
+fn run_case(speed: f64, grade: i32, irregularity: i32) -> impl Fn(Model, i32, f64) -> Summary {
+    move |model, mode, mu| run_newton_on(model, mode, speed, grade, irregularity, 200.0, mu)
+}
+
+/// One case's comparison of two summaries (`compare_summaries`).
+fn compare_case(
+    speed: f64,
+    grade: i32,
+    irregularity: i32,
+) -> impl Fn(&Summary, &Summary) -> Vec<String> {
+    move |summary, against| compare_summaries(summary, against, speed, grade, irregularity, 200.0)
+}
+
 /// The strips with one 0.5-mm strip per tread interval (`normal_contact` 4) on `rail`.
 const fn wide_tread(rail_lateral_stiffness: f64) -> Model {
     Model {
@@ -544,37 +568,31 @@ fn wide_tread_table(rail_lateral_stiffness: f64) {
     let mut failures = Vec::new();
     let (mut unresolved, mut moved) = (Vec::new(), Vec::new());
     let flexible = rail_lateral_stiffness > 0.0;
-    for grade in [1, 4] {
-        for irregularity in [1, 2] {
-            for speed in [40.0, 100.0] {
-                let run = |model, mode, mu| {
-                    run_newton_on(model, mode, speed, grade, irregularity, 200.0, mu)
-                };
-                let compare = |summary: &Summary, against: &Summary| {
-                    compare_summaries(summary, against, speed, grade, irregularity, 200.0)
-                };
-                let reference = run(fine, NEWTON_REFERENCE, 0.5);
-                let found = compare(&run(wide, NEWTON_RAIL_HEADS, 0.5), &reference);
-                let perturbed = run(fine, NEWTON_REFERENCE, 0.5 * (1.0 + 4.0 * f64::EPSILON));
-                let noise = compare(&perturbed, &reference);
-                // Chaotic at round-off (the reference's maxima move beyond 1 % with mu in its
-                // last bits): its verdicts alone, as in the other tables.
-                let chaotic = !maxima_failures(&noise).is_empty();
-                for f in found {
-                    let verdict = !verdict_failures(vec![f.clone()]).is_empty();
-                    let lift_ratio = irregularity == 1
-                        && (f.contains(" max Q/P ") || f.contains(" max sum Q/P "));
-                    // On the flexible rail a first trip time may move (the one measured: module
-                    // docs of `wide_tread_table`); that a criterion trips or not may not.
-                    let moved_trip = flexible && f.contains(" first tripped ");
-                    if moved_trip {
-                        moved.push(f);
-                    } else if verdict || !(chaotic || lift_ratio) {
-                        failures.push(f);
-                    } else {
-                        unresolved.push(f);
-                    }
-                }
+    for (speed, grade, irregularity) in study_cases() {
+        let (run, compare) = (
+            run_case(speed, grade, irregularity),
+            compare_case(speed, grade, irregularity),
+        );
+        let reference = run(fine, NEWTON_REFERENCE, 0.5);
+        let found = compare(&run(wide, NEWTON_RAIL_HEADS, 0.5), &reference);
+        let perturbed = run(fine, NEWTON_REFERENCE, 0.5 * (1.0 + 4.0 * f64::EPSILON));
+        let noise = compare(&perturbed, &reference);
+        // Chaotic at round-off (the reference's maxima move beyond 1 % with mu in its
+        // last bits): its verdicts alone, as in the other tables.
+        let chaotic = !maxima_failures(&noise).is_empty();
+        for f in found {
+            let verdict = !verdict_failures(vec![f.clone()]).is_empty();
+            let lift_ratio =
+                irregularity == 1 && (f.contains(" max Q/P ") || f.contains(" max sum Q/P "));
+            // On the flexible rail a first trip time may move (the one measured: module
+            // docs of `wide_tread_table`); that a criterion trips or not may not.
+            let moved_trip = flexible && f.contains(" first tripped ");
+            if moved_trip {
+                moved.push(f);
+            } else if verdict || !(chaotic || lift_ratio) {
+                failures.push(f);
+            } else {
+                unresolved.push(f);
             }
         }
     }
@@ -633,47 +651,41 @@ const fn strips(normal_contact: i32, rail_lateral_stiffness: f64) -> Model {
 fn converged_table(found: Model, newton_mode: i32, lift: Option<f64>) -> Vec<String> {
     let converged = strips(NORMAL_STRIPS_FINE, found.rail_lateral_stiffness);
     let mut failures = Vec::new();
-    for grade in [1, 4] {
-        for irregularity in [1, 2] {
-            for speed in [40.0, 100.0] {
-                let run = |model, mode, mu| {
-                    run_newton_on(model, mode, speed, grade, irregularity, 200.0, mu)
-                };
-                let compare = |summary: &Summary, against: &Summary| {
-                    compare_summaries(summary, against, speed, grade, irregularity, 200.0)
-                };
-                let reference = run(converged, NEWTON_REFERENCE, 0.5);
-                let summary = run(found, newton_mode, 0.5);
-                let found = compare(&summary, &reference);
-                let perturbed = run(
-                    converged,
-                    NEWTON_REFERENCE,
-                    0.5 * (1.0 + 4.0 * f64::EPSILON),
-                );
-                let chaotic = !maxima_failures(&compare(&perturbed, &reference)).is_empty();
-                for f in found {
-                    let verdict = !verdict_failures(vec![f.clone()]).is_empty();
-                    let lift_ratio = irregularity == 1
-                        && (f.contains(" max Q/P ") || f.contains(" max sum Q/P "));
-                    if verdict || !(chaotic || lift_ratio && lift.is_some()) {
-                        failures.push(f);
-                    } else if chaotic {
-                        println!("chaotic, not asserted: {f}");
-                    } else {
-                        println!("lift ratio, held to {lift:?}: {f}");
-                    }
-                }
-                if let (Some(tolerance), 1, false) = (lift, irregularity, chaotic) {
-                    for (what, value, against) in [
-                        ("max Q/P", summary.max_qp, reference.max_qp),
-                        ("max sum Q/P", summary.max_sum_qp, reference.max_sum_qp),
-                    ] {
-                        if deviation(value, against, 1e-3) > tolerance {
-                            failures.push(format!(
-                                "{speed} m/s, grade {grade}, similar: {what} {value} against {against}"
-                            ));
-                        }
-                    }
+    for (speed, grade, irregularity) in study_cases() {
+        let (run, compare) = (
+            run_case(speed, grade, irregularity),
+            compare_case(speed, grade, irregularity),
+        );
+        let reference = run(converged, NEWTON_REFERENCE, 0.5);
+        let summary = run(found, newton_mode, 0.5);
+        let found = compare(&summary, &reference);
+        let perturbed = run(
+            converged,
+            NEWTON_REFERENCE,
+            0.5 * (1.0 + 4.0 * f64::EPSILON),
+        );
+        let chaotic = !maxima_failures(&compare(&perturbed, &reference)).is_empty();
+        for f in found {
+            let verdict = !verdict_failures(vec![f.clone()]).is_empty();
+            let lift_ratio =
+                irregularity == 1 && (f.contains(" max Q/P ") || f.contains(" max sum Q/P "));
+            if verdict || !(chaotic || lift_ratio && lift.is_some()) {
+                failures.push(f);
+            } else if chaotic {
+                println!("chaotic, not asserted: {f}");
+            } else {
+                println!("lift ratio, held to {lift:?}: {f}");
+            }
+        }
+        if let (Some(tolerance), 1, false) = (lift, irregularity, chaotic) {
+            for (what, value, against) in [
+                ("max Q/P", summary.max_qp, reference.max_qp),
+                ("max sum Q/P", summary.max_sum_qp, reference.max_sum_qp),
+            ] {
+                if deviation(value, against, 1e-3) > tolerance {
+                    failures.push(format!(
+                        "{speed} m/s, grade {grade}, similar: {what} {value} against {against}"
+                    ));
                 }
             }
         }
