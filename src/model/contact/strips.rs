@@ -1108,7 +1108,8 @@ impl WheelRailContact {
     }
 
     /// [`Self::add_strips`] by `StripRule::Parabola` (out of line: inlined, it made the
-    /// midpoint rule's walk 0.6 % dearer).
+    /// midpoint rule's walk 0.6 % dearer; the block loop is written out in both, as a shared
+    /// helper taking the block as a closure made it 1.8 % dearer).
     #[inline(never)]
     fn add_parabolic_strips(&self, f: &Frame, rail_z: f64, a: usize, b: usize, runs: &mut Runs) {
         let mut from = a;
