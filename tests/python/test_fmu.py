@@ -71,6 +71,20 @@ def test_semi_hertzian_normal_contact_through_fmpy(fmu_path):
     assert r["max.unloading"][-1] < 0.5
 
 
+@pytest.mark.parametrize("normal_contact", [5, 6])
+def test_parabolic_and_fine_strips_through_fmpy(fmu_path, normal_contact):
+    # normal_contact = 5 (the parabolic strips) and 6 (strips of 0.05 mm, the converged
+    # quadrature; docs/contact.md): the static equilibrium carries P0 = 33.08 kN on every
+    # wheel (26,980 kg x g / 8), and a short run stays finite with static-like loads.
+    r = simulate_fmu(fmu_path, start_values={"normal_contact": normal_contact},
+                     stop_time=0.05, output_interval=1e-2,
+                     output=["wheelset[1].left.P", "wheelset[4].right.P", "max.unloading"])
+    for name in ("wheelset[1].left.P", "wheelset[4].right.P"):
+        assert r[name][0] == pytest.approx(33084.0, rel=1e-3)
+        assert np.all(np.isfinite(r[name]))
+    assert r["max.unloading"][-1] < 0.5
+
+
 def test_simulate_variable_step(md, unzipdir, vrs):
     # canHandleVariableCommunicationStepSize: arbitrary step sizes; x = V t at 25 m/s. On
     # grade 6 (dissimilar): this 30 s run is about the step sizes, and grade 1's flange
