@@ -21,6 +21,12 @@
 //! the contact (the conformal R13-on-R13 flange root of S1002 on UIC60, worn profiles) each
 //! strip carries its own share, and no deepest point is chosen.
 //!
+//! With `StripRule::Parabola` (`normal_contact` = 5, on the one-strip-per-tread-interval cut)
+//! a strip carries c times the integral of max(0, q) over its arc instead, q the parabola
+//! through its interpenetrations at its start, middle and end ([`parabola_area`]): the patch
+//! edges and a patch narrower than a strip are resolved (within 0.24 % of 0.05-mm strips over
+//! loaded wheels where the midpoint rule is off by up to 14 %; docs/contact.md).
+//!
 //! Each strip's load is a continuous function of the pose (the gap at a fixed point of the
 //! wheel is), and so is their sum: the total normal-force vector is continuous however the
 //! contact region splits or merges. Contiguous runs of loaded strips are the patches; a patch
@@ -74,8 +80,8 @@ pub enum StripCut {
     /// so its penetration takes most of it up (docs/performance.md, session 14).
     Interval,
     /// Strips of at most [`FINE_STRIP_ARC`] of arc (0.05 mm, a tenth of `Arc`'s): the
-    /// converged quadrature the tests hold the other cuts and rules to (not an FMU option;
-    /// about ten times the strips).
+    /// converged quadrature the tests hold the other cuts and rules to (`normal_contact` = 6;
+    /// about ten times the strips, 2.5 times the default's CPU).
     Fine,
 }
 
