@@ -693,6 +693,17 @@ fn converged_table(found: Model, newton_mode: i32, lift: Option<f64>) -> Vec<Str
     failures
 }
 
+/// `normal_contact` 5 with the default iteration on `rail` against the converged strips
+/// ([`converged_table`]), the similar rails' lift ratios held to 10 %.
+fn parabolic_table(rail_lateral_stiffness: f64) {
+    let failures = converged_table(
+        strips(NORMAL_STRIPS_PARABOLIC, rail_lateral_stiffness),
+        NEWTON_RAIL_HEADS,
+        Some(0.1),
+    );
+    assert!(failures.is_empty(), "{failures:#?}");
+}
+
 #[test]
 fn parabolic_strips_keep_the_converged_maxima_and_verdicts_on_a_short_run() {
     // `normal_contact` 5 with the default iteration against the converged quadrature (the
@@ -715,12 +726,7 @@ fn parabolic_strips_against_the_converged_strips_over_the_study_cases() {
     // maxima on dissimilar rails within 0.31 %, the body accelerations within 0.02 %; the
     // similar rails' lift ratios within 6.3 % (max Q/P at 40 m/s, grade 1), where the
     // reference strips of every other table are off them by up to 16 %.
-    let failures = converged_table(
-        strips(NORMAL_STRIPS_PARABOLIC, 0.0),
-        NEWTON_RAIL_HEADS,
-        Some(0.1),
-    );
-    assert!(failures.is_empty(), "{failures:#?}");
+    parabolic_table(0.0);
 }
 
 #[test]
@@ -729,12 +735,7 @@ fn parabolic_strips_on_the_flexible_rail_against_the_converged_strips() {
     header_for(
         "converged (strips of 0.05 mm, newton_mode 2) / normal_contact 5, newton_mode 7, 3e7 N/m",
     );
-    let failures = converged_table(
-        strips(NORMAL_STRIPS_PARABOLIC, 3.0e7),
-        NEWTON_RAIL_HEADS,
-        Some(0.1),
-    );
-    assert!(failures.is_empty(), "{failures:#?}");
+    parabolic_table(3.0e7);
 }
 
 #[test]
